@@ -1,0 +1,247 @@
+//! Finite-element model of hub + Euler-Bernoulli beam + tip mass (spec §3, paper eqs. 2-14).
+//!
+//! DOFs q = [theta, w1, w1', ..., wN, wN']: theta is the hub angle (the rigid-body line), and
+//! (w_j, w_j') the elastic deflection and slope of node j relative to that line. Node 0 at the
+//! hub is clamped to the rigid-body line, so the beam block has 2N DOFs, ordered
+//! `2(j-1)` = w_j and `2(j-1)+1` = w_j'.
+
+use crate::band::SymBand;
+use crate::params::Params;
+
+/// Half-bandwidth of the beam block: an element couples 4 consecutive DOFs.
+pub const KD: usize = 3;
+
+/// Cubic Hermite element stiffness matrix (paper eq. 12), `EI / le^3 * [...]`, DOFs
+/// (w_a, w_a', w_b, w_b').
+pub fn element_stiffness(ei: f64, le: f64) -> [[f64; 4]; 4] {
+    let c = ei / (le * le * le);
+    let (l, l2) = (le, le * le);
+    [
+        [12.0 * c, 6.0 * l * c, -12.0 * c, 6.0 * l * c],
+        [6.0 * l * c, 4.0 * l2 * c, -6.0 * l * c, 2.0 * l2 * c],
+        [-12.0 * c, -6.0 * l * c, 12.0 * c, -6.0 * l * c],
+        [6.0 * l * c, 2.0 * l2 * c, -6.0 * l * c, 4.0 * l2 * c],
+    ]
+}
+
+/// Consistent element mass matrix (paper eq. 10), `q le / 420 * [...]`.
+pub fn element_mass(q: f64, le: f64) -> [[f64; 4]; 4] {
+    let c = q * le / 420.0;
+    let (l, l2) = (le, le * le);
+    [
+        [156.0 * c, 22.0 * l * c, 54.0 * c, -13.0 * l * c],
+        [22.0 * l * c, 4.0 * l2 * c, 13.0 * l * c, -3.0 * l2 * c],
+        [54.0 * c, 13.0 * l * c, 156.0 * c, -22.0 * l * c],
+        [-13.0 * l * c, -3.0 * l2 * c, -22.0 * l * c, 4.0 * l2 * c],
+    ]
+}
+
+/// Coupling of hub rotation and element DOFs: `int_a^{a+le} q x N_i(x) dx` (paper eq. 11,
+/// M_JB), for an element starting at x = a.
+pub fn element_coupling(q: f64, a: f64, le: f64) -> [f64; 4] {
+    // int N_i dxi = (1/2, le/12, 1/2, -le/12); int xi N_i dxi = (3/20, le/30, 7/20, -le/20)
+    let s = [0.5, le / 12.0, 0.5, -le / 12.0];
+    let t = [0.15, le / 30.0, 0.35, -le / 20.0];
+    std::array::from_fn(|i| q * le * (a * s[i] + le * t[i]))
+}
+
+/// Mass, stiffness and damping of the arm. Matrices of the full (slipping) system are
+/// `M = [[M_JJ, M_JB], [M_JB^T, M_BB]]`, `K = diag(0, K_BB)`, `C = diag(Fv, b1 M_BB + b2 K_BB)`.
+#[derive(Clone, Debug)]
+pub struct BeamModel {
+    /// Number of elements N.
+    pub n_el: usize,
+    /// Element length le = L / N (m).
+    pub le: f64,
+    /// Bending stiffness EI (N m^2).
+    pub ei: f64,
+    /// Beam mass M_BB including the tip mass on the tip w DOF (kg, kg m, kg m^2).
+    pub m_bb: SymBand,
+    /// Beam stiffness K_BB (N/m, N, N m).
+    pub k_bb: SymBand,
+    /// Hub-beam coupling row M_JB, including Mt L on the tip w DOF (kg m, kg m^2).
+    pub m_jb: Vec<f64>,
+    /// Total inertia about the motor axis M_JJ = J_H + q L^3 / 3 + Mt L^2 (kg m^2).
+    pub m_jj: f64,
+    /// Viscous hub friction Fv = C_JJ (N m s/rad).
+    pub fv: f64,
+    /// b1: mass-proportional Rayleigh coefficient (1/s), eq. (14).
+    pub b1: f64,
+    /// b2: stiffness-proportional Rayleigh coefficient (s), eq. (14).
+    pub b2: f64,
+}
+
+impl BeamModel {
+    /// Assembles M, K and the coupling for `p` (Rayleigh coefficients zero until
+    /// [`BeamModel::set_rayleigh`]). `p` must be valid.
+    pub fn new(p: &Params) -> Self {
+        let n_el = p.elements as usize;
+        let nb = 2 * n_el;
+        let le = p.L / n_el as f64;
+        let q = p.mass_per_length();
+        let ei = p.ei();
+        let ke = element_stiffness(ei, le);
+        let me = element_mass(q, le);
+        let mut m_bb = SymBand::zeros(nb, KD);
+        let mut k_bb = SymBand::zeros(nb, KD);
+        let mut m_jb = vec![0.0; nb];
+        for e in 0..n_el {
+            let ce = element_coupling(q, e as f64 * le, le);
+            // local DOF i -> global index (None for the clamped root node)
+            let g = |i: usize| -> Option<usize> { (2 * e + i).checked_sub(2) };
+            for i in 0..4 {
+                let Some(gi) = g(i) else { continue };
+                m_jb[gi] += ce[i];
+                for j in 0..=i {
+                    let Some(gj) = g(j) else { continue };
+                    m_bb.add(gi, gj, me[i][j]);
+                    k_bb.add(gi, gj, ke[i][j]);
+                }
+            }
+        }
+        // SymBand stores one slot per symmetric pair: each (i >= j) pair is added once.
+        let tip = nb - 2;
+        m_bb.add(tip, tip, p.tip_mass);
+        m_jb[tip] += p.tip_mass * p.L;
+        let m_jj = p.hub_inertia + q * p.L.powi(3) / 3.0 + p.tip_mass * p.L * p.L;
+        Self {
+            n_el,
+            le,
+            ei,
+            m_bb,
+            k_bb,
+            m_jb,
+            m_jj,
+            fv: p.viscous_friction,
+            b1: 0.0,
+            b2: 0.0,
+        }
+    }
+
+    /// Number of beam DOFs 2N.
+    pub fn nb(&self) -> usize {
+        2 * self.n_el
+    }
+
+    /// Index of the tip deflection w(L) in the beam block.
+    pub fn tip(&self) -> usize {
+        2 * self.n_el - 2
+    }
+
+    /// Sets the Rayleigh coefficients from the first two clamped frequencies and their damping
+    /// ratios. b1, b2: Rayleigh coefficients, eq. (14).
+    pub fn set_rayleigh(&mut self, omega1: f64, omega2: f64, zeta1: f64, zeta2: f64) {
+        let (b1, b2) = rayleigh(omega1, omega2, zeta1, zeta2);
+        self.b1 = b1;
+        self.b2 = b2;
+    }
+
+    /// Damping ratio that the Rayleigh matrix gives a mode of frequency omega:
+    /// zeta = b1 / (2 omega) + b2 omega / 2.
+    pub fn rayleigh_zeta(&self, omega: f64) -> f64 {
+        self.b1 / (2.0 * omega) + self.b2 * omega / 2.0
+    }
+
+    /// C_BB = b1 M_BB + b2 K_BB (eq. 13).
+    pub fn c_bb(&self) -> SymBand {
+        SymBand::combine(self.b1, &self.m_bb, self.b2, &self.k_bb)
+    }
+
+    /// Dense full mass matrix (2N+1)^2, row-major, DOF 0 = theta.
+    pub fn full_mass_dense(&self) -> Vec<f64> {
+        let nb = self.nb();
+        let n = nb + 1;
+        let bb = self.m_bb.to_dense();
+        let mut m = vec![0.0; n * n];
+        m[0] = self.m_jj;
+        for i in 0..nb {
+            m[i + 1] = self.m_jb[i];
+            m[(i + 1) * n] = self.m_jb[i];
+            for j in 0..nb {
+                m[(i + 1) * n + j + 1] = bb[i * nb + j];
+            }
+        }
+        m
+    }
+
+    /// Dense full stiffness matrix (2N+1)^2 (zero hub row and column).
+    pub fn full_stiffness_dense(&self) -> Vec<f64> {
+        let nb = self.nb();
+        let n = nb + 1;
+        let bb = self.k_bb.to_dense();
+        let mut k = vec![0.0; n * n];
+        for i in 0..nb {
+            for j in 0..nb {
+                k[(i + 1) * n + j + 1] = bb[i * nb + j];
+            }
+        }
+        k
+    }
+
+    /// Curvature w''(0) at the root from element 1's interpolation: (6 w1 - 2 le w1') / le^2
+    /// (1/m).
+    pub fn root_curvature(&self, q_b: &[f64]) -> f64 {
+        (6.0 * q_b[0] - 2.0 * self.le * q_b[1]) / (self.le * self.le)
+    }
+}
+
+/// b1, b2: Rayleigh coefficients, eq. (14), from two frequencies (rad/s) and damping ratios.
+pub fn rayleigh(w1: f64, w2: f64, z1: f64, z2: f64) -> (f64, f64) {
+    let d = w2 * w2 - w1 * w1;
+    let b1 = 2.0 * w1 * w2 * (z1 * w2 - z2 * w1) / d;
+    let b2 = 2.0 * (z2 * w2 - z1 * w1) / d;
+    (b1, b2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rigid_rotation_is_exact_in_the_mass_matrix() {
+        // The rigid line x*theta is a cubic, so the Hermite mesh represents it exactly: the
+        // kinetic energy of a rigid rotation must give M_JJ - J_H.
+        let p = Params::default();
+        let m = BeamModel::new(&p);
+        let nb = m.nb();
+        let r: Vec<f64> = (0..nb)
+            .map(|k| {
+                if k % 2 == 0 {
+                    (k / 2 + 1) as f64 * m.le
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        // rigid line: r^T M_BB r + 2 * (root slope part) ... M_JB = M_full * r_full restricted
+        let mut mr = vec![0.0; nb];
+        m.m_bb.mul_vec(&r, &mut mr);
+        // the root node's slope DOF (1 on the rigid line) is not in the beam block; its
+        // contribution is element 1's column 1 times 1.
+        let me = element_mass(p.mass_per_length(), m.le);
+        mr[0] += me[2][1];
+        mr[1] += me[3][1];
+        for k in 0..nb {
+            assert!(
+                (mr[k] - m.m_jb[k]).abs() < 1e-14,
+                "{k}: {} {}",
+                mr[k],
+                m.m_jb[k]
+            );
+        }
+        let q = p.mass_per_length();
+        let expect = p.hub_inertia + q * p.L.powi(3) / 3.0 + p.tip_mass * p.L * p.L;
+        assert!((m.m_jj - expect).abs() < 1e-15);
+        // total beam + tip mass in M_BB along a rigid translation (w = 1, w' = 0), with the
+        // root node clamped: sum = q L - root-node share, checked via positivity only.
+        assert!(m.m_bb.quad(&r) > 0.0);
+    }
+
+    #[test]
+    fn rayleigh_reproduces_the_two_ratios() {
+        let (b1, b2) = rayleigh(8.0, 80.0, 0.001, 0.003);
+        let z = |w: f64| b1 / (2.0 * w) + b2 * w / 2.0;
+        assert!((z(8.0) - 0.001).abs() < 1e-15);
+        assert!((z(80.0) - 0.003).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,348 @@
+//! `flexarm`: modal analysis, impact, simulation and FMU packaging from the command line.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use flexarm::beam::BeamModel;
+use flexarm::modes::{Hub, modes};
+use flexarm::params::Params;
+use flexarm::plot::{Panel, stacked};
+use flexarm::simulator::Simulator;
+use flexarm::variables::{self, Access};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "flexarm",
+    version,
+    about = "Flexible one-link arm struck at its tip"
+)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Args, Clone)]
+struct ParamArgs {
+    /// JSON file with parameters (missing keys keep their defaults).
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Override a parameter: --set name=value (repeatable), applied after --params.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum HubArg {
+    /// Hub held: clamped beam.
+    Clamped,
+    /// Hub free to rotate (frictionless).
+    Free,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Natural frequencies of the FE model.
+    Modes {
+        /// Hub boundary condition.
+        #[arg(long, value_enum, default_value = "clamped")]
+        hub: HubArg,
+        /// Number of elastic modes.
+        #[arg(long, default_value_t = 4)]
+        count: usize,
+        #[command(flatten)]
+        p: ParamArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The impact: contact time, restitution and the state it leaves.
+    Impact {
+        /// Sphere velocity v0 (m/s); overrides impact_velocity.
+        #[arg(long, allow_negative_numbers = true)]
+        v0: Option<f64>,
+        #[command(flatten)]
+        p: ParamArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Simulate the arm after the impact and write the outputs as CSV.
+    Simulate {
+        /// Sphere velocity v0 (m/s); overrides impact_velocity.
+        #[arg(long, allow_negative_numbers = true)]
+        v0: Option<f64>,
+        /// End time (s).
+        #[arg(long, default_value_t = 4.0)]
+        stop_time: f64,
+        /// Time between CSV rows (s).
+        #[arg(long, default_value_t = 1e-3)]
+        output_interval: f64,
+        #[command(flatten)]
+        p: ParamArgs,
+        /// CSV output file.
+        #[arg(long)]
+        out: PathBuf,
+        /// PNG plot of hub angle and tip deflection.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// Print the variable tables (parameters, input, outputs) as Markdown.
+    Tables,
+}
+
+fn load_params(p: &ParamArgs, v0: Option<f64>) -> Result<Params, String> {
+    let mut params = match &p.params {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            Params::from_json(&text)?
+        }
+        None => Params::default(),
+    };
+    for s in &p.set {
+        params.set_from_str(s)?;
+    }
+    if let Some(v) = v0 {
+        params
+            .set("impact_velocity", v)
+            .map_err(|e| e.to_string())?;
+    }
+    params.validate().map_err(|e| e.to_string())?;
+    Ok(params)
+}
+
+fn cmd_modes(hub: HubArg, count: usize, p: &ParamArgs, json: bool) -> Result<(), String> {
+    let params = load_params(p, None)?;
+    let model = BeamModel::new(&params);
+    let (hub, name) = match hub {
+        HubArg::Clamped => (Hub::Clamped, "clamped"),
+        HubArg::Free => (Hub::Free, "free"),
+    };
+    let md = modes(&model, hub, count)?;
+    if json {
+        let hz: Vec<f64> = md
+            .omega
+            .iter()
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect();
+        let v = serde_json::json!({
+            "hub": name,
+            "elements": params.elements,
+            "omega_rad_s": md.omega,
+            "frequency_hz": hz,
+        });
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+        );
+    } else {
+        println!(
+            "{} elastic modes, hub {name}, N = {} elements",
+            md.omega.len(),
+            params.elements
+        );
+        println!("{:>4} {:>16} {:>14}", "n", "omega (rad/s)", "f (Hz)");
+        for (i, w) in md.omega.iter().enumerate() {
+            println!(
+                "{:>4} {:>16.6} {:>14.6}",
+                i + 1,
+                w,
+                w / (2.0 * std::f64::consts::PI)
+            );
+        }
+    }
+    Ok(())
+}
+
+fn cmd_impact(v0: Option<f64>, p: &ParamArgs, json: bool) -> Result<(), String> {
+    let params = load_params(p, v0)?;
+    let sim = Simulator::new(params).map_err(|e| e.to_string())?;
+    let im = sim.impact();
+    if json {
+        let v = serde_json::json!({
+            "v0_m_s": im.v0,
+            "impact_modes": im.modal.len(),
+            "contact_time_s": im.contact_time,
+            "pulse_duration_s": im.pulse_duration,
+            "restitution": im.restitution,
+            "restitution_energy_balance": im.restitution_energy_balance,
+            "energy_ratio_R": im.energy_ratio,
+            "impulse_N_s": im.impulse,
+            "tip_deflection_m": im.tip_deflection,
+            "tip_deflection_rate_m_s": im.tip_deflection_rate,
+            "modal_energy_J": im.modal_energy,
+            "sphere_energy_loss_J": im.sphere_energy_loss,
+            "modal_coordinates": im.modal.iter().map(|m| m.0).collect::<Vec<_>>(),
+            "modal_rates": im.modal.iter().map(|m| m.1).collect::<Vec<_>>(),
+        });
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+        );
+    } else {
+        println!(
+            "impact of the sphere at v0 = {} m/s, {} modes",
+            im.v0,
+            im.modal.len()
+        );
+        println!("  Hertz contact time T_MH     {:.6e} s", im.contact_time);
+        println!("  pulse duration T            {:.6e} s", im.pulse_duration);
+        println!(
+            "  restitution e               {:.6} (energy balance {:.6})",
+            im.restitution, im.restitution_energy_balance
+        );
+        println!("  impulse P                   {:.6e} N s", im.impulse);
+        println!("  tip deflection w(L)         {:.6e} m", im.tip_deflection);
+        println!(
+            "  tip deflection rate         {:.6e} m/s",
+            im.tip_deflection_rate
+        );
+        println!("  modal energy                {:.6e} J", im.modal_energy);
+        println!(
+            "  energy lost by the sphere   {:.6e} J",
+            im.sphere_energy_loss
+        );
+    }
+    Ok(())
+}
+
+/// Simulates and returns (time, one Vec per output column).
+fn run_simulation(
+    params: Params,
+    stop_time: f64,
+    interval: f64,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), String> {
+    if !interval.is_finite() || interval <= 0.0 {
+        return Err(format!(
+            "--output-interval {interval} must be finite and > 0"
+        ));
+    }
+    if !stop_time.is_finite() || stop_time < 0.0 {
+        return Err(format!("--stop-time {stop_time} must be finite and >= 0"));
+    }
+    let mut sim = Simulator::new(params).map_err(|e| e.to_string())?;
+    let cols: Vec<_> = variables::outputs().collect();
+    let n = (stop_time / interval).round() as usize;
+    let mut time = Vec::with_capacity(n + 1);
+    let mut data = vec![Vec::with_capacity(n + 1); cols.len()];
+    let mut record = |t: f64, sim: &Simulator| {
+        let o = sim.outputs();
+        time.push(t);
+        for (c, v) in data.iter_mut().zip(&cols) {
+            let Access::Output(get) = v.access else {
+                unreachable!("outputs() yields outputs")
+            };
+            c.push(get(&o));
+        }
+    };
+    record(0.0, &sim);
+    for k in 1..=n {
+        sim.advance(interval, 0.0).map_err(|e| e.to_string())?;
+        record(k as f64 * interval, &sim);
+    }
+    Ok((time, data))
+}
+
+fn write_csv(path: &Path, time: &[f64], data: &[Vec<f64>]) -> Result<(), String> {
+    let cols: Vec<_> = variables::outputs().collect();
+    let f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut w = std::io::BufWriter::new(f);
+    let mut header = String::from("time");
+    for c in &cols {
+        header.push(',');
+        header.push_str(c.name);
+    }
+    let io = |e: std::io::Error| format!("{}: {e}", path.display());
+    writeln!(w, "{header}").map_err(io)?;
+    for (i, t) in time.iter().enumerate() {
+        let mut line = format!("{t:e}");
+        for (c, col) in cols.iter().zip(data) {
+            line.push(',');
+            line.push_str(&variables::format_value(c, col[i]));
+        }
+        writeln!(w, "{line}").map_err(io)?;
+    }
+    w.flush().map_err(io)
+}
+
+fn column<'a>(data: &'a [Vec<f64>], name: &str) -> &'a [f64] {
+    let i = variables::outputs()
+        .position(|v| v.name == name)
+        .expect("known output");
+    &data[i]
+}
+
+fn cmd_simulate(
+    v0: Option<f64>,
+    stop_time: f64,
+    interval: f64,
+    p: &ParamArgs,
+    out: &Path,
+    plot: Option<&Path>,
+) -> Result<(), String> {
+    let params = load_params(p, v0)?;
+    let v = params.impact_velocity;
+    let (time, data) = run_simulation(params, stop_time, interval)?;
+    write_csv(out, &time, &data)?;
+    eprintln!("wrote {} rows to {}", time.len(), out.display());
+    if let Some(png) = plot {
+        let angle_deg: Vec<f64> = column(&data, "hub_angle")
+            .iter()
+            .map(|a| a.to_degrees())
+            .collect();
+        let tip_mm: Vec<f64> = column(&data, "tip_deflection")
+            .iter()
+            .map(|w| w * 1e3)
+            .collect();
+        stacked(
+            png,
+            &format!("flexarm: impact at v0 = {v} m/s"),
+            "time (s)",
+            &[
+                Panel {
+                    ylabel: "hub angle (deg)",
+                    curves: vec![("", &time, &angle_deg)],
+                },
+                Panel {
+                    ylabel: "tip deflection w(L) (mm)",
+                    curves: vec![("", &time, &tip_mm)],
+                },
+            ],
+        )?;
+        eprintln!("wrote {}", png.display());
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.cmd {
+        Cmd::Modes {
+            hub,
+            count,
+            p,
+            json,
+        } => cmd_modes(*hub, *count, p, *json),
+        Cmd::Impact { v0, p, json } => cmd_impact(*v0, p, *json),
+        Cmd::Simulate {
+            v0,
+            stop_time,
+            output_interval,
+            p,
+            out,
+            plot,
+        } => cmd_simulate(*v0, *stop_time, *output_interval, p, out, plot.as_deref()),
+        Cmd::Tables => {
+            print!("{}", variables::markdown_tables());
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("flexarm: error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

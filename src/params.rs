@@ -1,0 +1,411 @@
+//! Every parameter of the model (spec §2, the paper's Table I), with its unit, default and
+//! allowed range, in one place.
+//!
+//! [`Params`] is a plain serde struct; [`PARAMS`] is the table generated from the same
+//! declaration, used for `--set name=value`, validation messages, the FMU's variables and the
+//! documentation. The names are the FMU variable names.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// The allowed values of one parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Range {
+    /// Finite and `> 0`.
+    Positive,
+    /// Finite and `>= 0`.
+    NonNegative,
+    /// Finite and `<= 0`.
+    NonPositive,
+    /// Any finite value.
+    Finite,
+    /// Finite, `lo <= x < hi`.
+    HalfOpen(f64, f64),
+    /// Finite, `lo <= x <= hi`.
+    Closed(f64, f64),
+    /// An integer, `lo <= x <= hi`.
+    Int(u32, u32),
+}
+
+impl Range {
+    /// Whether `x` is allowed.
+    pub fn contains(&self, x: f64) -> bool {
+        if !x.is_finite() {
+            return false;
+        }
+        match *self {
+            Range::Positive => x > 0.0,
+            Range::NonNegative => x >= 0.0,
+            Range::NonPositive => x <= 0.0,
+            Range::Finite => true,
+            Range::HalfOpen(lo, hi) => x >= lo && x < hi,
+            Range::Closed(lo, hi) => x >= lo && x <= hi,
+            Range::Int(lo, hi) => x.fract() == 0.0 && x >= lo as f64 && x <= hi as f64,
+        }
+    }
+
+    /// The smallest allowed value, if the range has one (for modelDescription `min`).
+    pub fn min(&self) -> Option<f64> {
+        match *self {
+            Range::NonNegative => Some(0.0),
+            Range::HalfOpen(lo, _) | Range::Closed(lo, _) => Some(lo),
+            Range::Int(lo, _) => Some(lo as f64),
+            _ => None,
+        }
+    }
+
+    /// The largest allowed value, if the range has one (for modelDescription `max`).
+    pub fn max(&self) -> Option<f64> {
+        match *self {
+            Range::NonPositive => Some(0.0),
+            Range::Closed(_, hi) => Some(hi),
+            Range::Int(_, hi) => Some(hi as f64),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Range::Positive => write!(f, "finite and > 0"),
+            Range::NonNegative => write!(f, "finite and >= 0"),
+            Range::NonPositive => write!(f, "finite and <= 0"),
+            Range::Finite => write!(f, "finite"),
+            Range::HalfOpen(lo, hi) => write!(f, "[{lo}, {hi})"),
+            Range::Closed(lo, hi) => write!(f, "[{lo}, {hi}]"),
+            Range::Int(lo, hi) => write!(f, "an integer in [{lo}, {hi}]"),
+        }
+    }
+}
+
+/// Whether a parameter is a real number or an integer (FMI Real or Integer).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// f64.
+    Real,
+    /// u32.
+    Integer,
+}
+
+/// A parameter error: which parameter, its value and what is allowed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    /// Parameter name (as in [`PARAMS`]), or several joined by `/` for a combined condition.
+    pub name: String,
+    /// The offending value.
+    pub value: f64,
+    /// What is allowed.
+    pub allowed: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "parameter {} = {} is invalid: allowed {}",
+            self.name, self.value, self.allowed
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// One row of the parameter table.
+#[derive(Clone, Copy)]
+pub struct ParamInfo {
+    /// Name: the JSON key, the `--set` name and the FMU variable name.
+    pub name: &'static str,
+    /// SI unit ("1" for dimensionless).
+    pub unit: &'static str,
+    /// Meaning and source.
+    pub description: &'static str,
+    /// Default value.
+    pub default: f64,
+    /// Real or Integer.
+    pub kind: Kind,
+    /// Allowed values.
+    pub range: Range,
+    /// Whether the value may change during a simulation (FMI variability "tunable"): only
+    /// friction and stick thresholds, which enter no factorised matrix.
+    pub tunable: bool,
+    /// Reads the value.
+    pub get: fn(&Params) -> f64,
+    /// Writes the value (no validation; see [`Params::set`]).
+    pub put: fn(&mut Params, f64),
+}
+
+impl fmt::Debug for ParamInfo {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("ParamInfo")
+            .field("name", &self.name)
+            .finish()
+    }
+}
+
+macro_rules! params {
+    ($( $(#[doc = $doc:literal])+ $field:ident : $ty:ident = $default:expr,
+        $unit:literal, $range:expr, $tunable:literal; )*) => {
+        /// All model parameters. Defaults are the paper's Table I unless said otherwise.
+        /// Every field is documented with its meaning, unit and default; the same text is the
+        /// FMU variable description.
+        #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+        #[serde(default, deny_unknown_fields)]
+        #[allow(non_snake_case)]
+        pub struct Params {
+            $( $(#[doc = $doc])+ pub $field: $ty, )*
+        }
+
+        impl Default for Params {
+            fn default() -> Self {
+                Self { $( $field: $default, )* }
+            }
+        }
+
+        /// The parameter table, in declaration order.
+        pub const PARAMS: &[ParamInfo] = &[
+            $( ParamInfo {
+                name: stringify!($field),
+                unit: $unit,
+                description: concat!($($doc),+),
+                default: $default as f64,
+                kind: params!(@kind $ty),
+                range: $range,
+                tunable: $tunable,
+                get: |p| p.$field as f64,
+                put: |p, v| p.$field = v as $ty,
+            }, )*
+        ];
+    };
+    (@kind f64) => { Kind::Real };
+    (@kind u32) => { Kind::Integer };
+}
+
+params! {
+    /// Beam length L (m). Table I: 0.7652.
+    L: f64 = 0.7652, "m", Range::Positive, false;
+    /// Young's modulus E of the beam (Pa). Table I: 6.5e10 (7 % below the handbook value).
+    E: f64 = 6.5e10, "Pa", Range::Positive, false;
+    /// Second moment of area I of the cross-section (m^4). Table I: 35.5185e-12.
+    I: f64 = 35.5185e-12, "m4", Range::Positive, false;
+    /// Cross-section area A (m^2). Table I: 103.23e-6. Documentary only: the mass per length
+    /// is beam_mass / L.
+    A: f64 = 103.23e-6, "m2", Range::Positive, false;
+    /// Beam mass M_beam (kg); mass per length q = M_beam / L. Table I: 0.2022.
+    beam_mass: f64 = 0.2022, "kg", Range::Positive, false;
+    /// Tip (payload) point mass Mt at x = L (kg). Table I: 0.153.
+    tip_mass: f64 = 0.153, "kg", Range::Positive, false;
+    /// Mass m_b of the impacting lead sphere (kg). Table I: 0.0795.
+    sphere_mass: f64 = 0.0795, "kg", Range::Positive, false;
+    /// Damping ratio zeta1 of clamped mode 1 (1). Table I: 0.001.
+    zeta1: f64 = 0.001, "1", Range::HalfOpen(0.0, 1.0), false;
+    /// Damping ratio zeta2 of clamped mode 2 (1). Table I: 0.003.
+    zeta2: f64 = 0.003, "1", Range::HalfOpen(0.0, 1.0), false;
+    /// Damping ratio zeta3 of clamped mode 3 (1), used in the impact response. Table I: 0.007.
+    zeta3: f64 = 0.007, "1", Range::HalfOpen(0.0, 1.0), false;
+    /// Geometric Hertz parameter q_k (1). Table I: 0.343.
+    hertz_qk: f64 = 0.343, "1", Range::Positive, false;
+    /// Hertz relative curvature A_c (1/m). Table I: 42.2.
+    hertz_A: f64 = 42.2, "1/m", Range::Positive, false;
+    /// Hertz relative curvature B_c (1/m). Table I: 104.7.
+    hertz_B: f64 = 104.7, "1/m", Range::Positive, false;
+    /// Material Hertz parameter delta1 = (1 - nu^2)/(pi E) of the lead sphere (m^2/N).
+    /// Table I: 18.8e-12.
+    delta1: f64 = 18.8e-12, "m2/N", Range::Positive, false;
+    /// Material Hertz parameter delta2 = (1 - nu^2)/(pi E) of the steel tip (m^2/N).
+    /// Table I: 1.4e-12.
+    delta2: f64 = 1.4e-12, "m2/N", Range::Positive, false;
+    /// Static Coulomb friction limit Fs+ in the positive direction (N m). Table I: 0.059.
+    static_friction_pos: f64 = 0.059, "N.m", Range::NonNegative, true;
+    /// Static Coulomb friction limit Fs- in the negative direction, a signed value <= 0 (N m).
+    /// Table I: -0.037.
+    static_friction_neg: f64 = -0.037, "N.m", Range::NonPositive, true;
+    /// Dynamic Coulomb friction magnitude Fd+ opposing positive hub speed (N m). Default |Fs+|
+    /// = 0.059; 0 gives the paper's Fig. 8 case without dynamic Coulomb friction.
+    dynamic_friction_pos: f64 = 0.059, "N.m", Range::NonNegative, true;
+    /// Dynamic Coulomb friction magnitude Fd- opposing negative hub speed, a value >= 0 (N m).
+    /// Default |Fs-| = 0.037.
+    dynamic_friction_neg: f64 = 0.037, "N.m", Range::NonNegative, true;
+    /// Viscous hub friction Fv, the C_JJ entry of the damping matrix (N m s/rad). Table I:
+    /// 0.002 (Fig. 10 uses 0.008).
+    viscous_friction: f64 = 0.002, "N.m.s/rad", Range::NonNegative, false;
+    /// Beam kinetic-energy threshold KE_stick for slip to stick (J). Table I: 1e-5.
+    stick_kinetic_energy: f64 = 1e-5, "J", Range::NonNegative, true;
+    /// Hub-speed threshold omega_stick for slip to stick (rad/s). Table I: 5e-4.
+    stick_hub_speed: f64 = 5e-4, "rad/s", Range::NonNegative, true;
+    /// Hub and motor-rotor inertia J_H about the motor axis (kg m^2). Not in the paper;
+    /// default 2e-3, the order of a small DC servo rotor plus hub, about 1.5 % of the arm's
+    /// total inertia about the axis (0.131 kg m^2).
+    hub_inertia: f64 = 2e-3, "kg.m2", Range::NonNegative, false;
+    /// Number N of equal cubic Hermite beam elements (1). The paper's mesh: 15.
+    elements: u32 = 15, "1", Range::Int(1, 2000), false;
+    /// Number n of clamped modes in the modal impact response (1), at most 2 N. Paper: 3.
+    impact_modes: u32 = 3, "1", Range::Int(1, 4000), false;
+    /// Velocity v0 of the sphere striking the tip, transverse, signed (m/s); 0 means no
+    /// impact. Paper: -1.95.
+    impact_velocity: f64 = -1.95, "m/s", Range::Finite, false;
+    /// Coefficient of restitution e (1): 0 computes e from the energy balance (spec §5); a
+    /// value in (0, 1] is used as a measured e instead.
+    restitution_override: f64 = 0.0, "1", Range::Closed(0.0, 1.0), false;
+    /// Newmark constant gamma (1); >= 1/2 for unconditional stability. Default 1/2 (no
+    /// algorithmic damping).
+    newmark_gamma: f64 = 0.5, "1", Range::Finite, false;
+    /// Newmark constant beta (1); >= (gamma + 1/2)^2 / 4 for unconditional stability. Default
+    /// 1/4 (average acceleration).
+    newmark_beta: f64 = 0.25, "1", Range::Finite, false;
+    /// Fixed internal Newmark step (s). Default 1e-4: about 240 steps per period of clamped
+    /// mode 3 (258 rad/s), a frequency error of (omega h)^2/12 = 5.6e-5 there.
+    internal_step: f64 = 1e-4, "s", Range::Positive, false;
+}
+
+impl Params {
+    /// The table row of parameter `name`.
+    pub fn info(name: &str) -> Option<&'static ParamInfo> {
+        PARAMS.iter().find(|p| p.name == name)
+    }
+
+    /// Reads parameter `name` as f64.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        Self::info(name).map(|i| (i.get)(self))
+    }
+
+    /// Sets parameter `name` after checking its own range (not the combined conditions,
+    /// which [`Params::validate`] checks). On error `self` is unchanged.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        let info = Self::info(name).ok_or_else(|| ParamError {
+            name: name.to_string(),
+            value,
+            allowed: "one of the known parameter names".into(),
+        })?;
+        check(info, value)?;
+        (info.put)(self, value);
+        Ok(())
+    }
+
+    /// Applies `name=value`, as given to `--set`.
+    pub fn set_from_str(&mut self, assignment: &str) -> Result<(), String> {
+        let (name, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| format!("--set expects name=value, got '{assignment}'"))?;
+        let (name, value) = (name.trim(), value.trim());
+        let v: f64 = value
+            .parse()
+            .map_err(|_| format!("--set {name}: '{value}' is not a number"))?;
+        self.set(name, v).map_err(|e| e.to_string())
+    }
+
+    /// Loads parameters from a JSON object; missing keys keep their defaults.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let p: Params = serde_json::from_str(text).map_err(|e| format!("parameter file: {e}"))?;
+        p.validate().map_err(|e| e.to_string())?;
+        Ok(p)
+    }
+
+    /// Checks every parameter and the combined conditions (Newmark stability, impact_modes
+    /// <= 2 N). Returns the first violation.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for info in PARAMS {
+            check(info, (info.get)(self))?;
+        }
+        let (g, b) = (self.newmark_gamma, self.newmark_beta);
+        if g < 0.5 {
+            return Err(ParamError {
+                name: "newmark_gamma".into(),
+                value: g,
+                allowed: ">= 0.5 (unconditional stability)".into(),
+            });
+        }
+        let bmin = (g + 0.5) * (g + 0.5) / 4.0;
+        if b < bmin * (1.0 - 1e-12) {
+            return Err(ParamError {
+                name: "newmark_beta".into(),
+                value: b,
+                allowed: format!(">= (gamma + 1/2)^2 / 4 = {bmin} (unconditional stability)"),
+            });
+        }
+        if self.impact_modes > 2 * self.elements {
+            return Err(ParamError {
+                name: "impact_modes".into(),
+                value: self.impact_modes as f64,
+                allowed: format!("<= 2 * elements = {}", 2 * self.elements),
+            });
+        }
+        Ok(())
+    }
+
+    /// Mass per unit length q = M_beam / L (kg/m).
+    pub fn mass_per_length(&self) -> f64 {
+        self.beam_mass / self.L
+    }
+
+    /// Bending stiffness EI (N m^2).
+    pub fn ei(&self) -> f64 {
+        self.E * self.I
+    }
+}
+
+fn check(info: &ParamInfo, value: f64) -> Result<(), ParamError> {
+    if info.range.contains(value) {
+        Ok(())
+    } else {
+        Err(ParamError {
+            name: info.name.to_string(),
+            value,
+            allowed: info.range.to_string(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_match_table() {
+        let p = Params::default();
+        p.validate().unwrap();
+        for info in PARAMS {
+            assert_eq!((info.get)(&p), info.default, "{}", info.name);
+            assert!(!info.description.is_empty());
+        }
+        assert!((p.mass_per_length() - 0.264245).abs() < 1e-6);
+    }
+
+    #[test]
+    fn bad_values_name_the_parameter() {
+        let mut p = Params::default();
+        let e = p.set("L", -1.0).unwrap_err();
+        assert_eq!(e.name, "L");
+        assert!(e.to_string().contains("-1"));
+        assert_eq!(p.L, 0.7652);
+        assert!(p.set("elements", 0.0).is_err());
+        assert!(p.set("elements", 2.5).is_err());
+        assert!(p.set("elements", 2001.0).is_err());
+        assert!(p.set("zeta1", 1.0).is_err());
+        assert!(p.set("E", f64::NAN).is_err());
+        assert!(p.set("restitution_override", 1.5).is_err());
+        assert!(p.set("internal_step", 0.0).is_err());
+        assert!(p.set("nonsense", 1.0).is_err());
+        p.newmark_gamma = 0.6;
+        p.newmark_beta = 0.25;
+        assert_eq!(p.validate().unwrap_err().name, "newmark_beta");
+        p = Params::default();
+        p.impact_modes = 31;
+        assert_eq!(p.validate().unwrap_err().name, "impact_modes");
+    }
+
+    #[test]
+    fn json_and_set() {
+        let p = Params::from_json(r#"{"L": 0.5, "elements": 8}"#).unwrap();
+        assert_eq!(p.L, 0.5);
+        assert_eq!(p.elements, 8);
+        assert!(Params::from_json(r#"{"Lx": 0.5}"#).is_err());
+        assert!(Params::from_json(r#"{"L": -0.5}"#).is_err());
+        let mut q = Params::default();
+        q.set_from_str("viscous_friction=0.008").unwrap();
+        assert_eq!(q.viscous_friction, 0.008);
+        assert!(q.set_from_str("viscous_friction").is_err());
+        let back: Params = serde_json::from_str(&serde_json::to_string(&q).unwrap()).unwrap();
+        assert_eq!(back, q);
+    }
+}

@@ -1,0 +1,620 @@
+//! The simulator: state after the impact, and `advance(h, hub_torque)` with Newmark steps and
+//! the stick/slip state machine in between.
+//!
+//! Configurations: **stuck** (theta held, the 2N beam DOFs move as a clamped beam) and
+//! **slipping** (all 2N+1 DOFs). Both Newmark effective matrices share the banded beam block
+//! S_BB = M_BB + gamma dt C_BB + beta dt^2 K_BB; slipping adds one dense hub row and column,
+//! solved by a Schur complement (see [`crate::band::ArrowSolver`]). Factorisations are cached
+//! per step size, so a step costs O(N).
+//!
+//! Energy bookkeeping uses the trapezoidal identity of average-acceleration Newmark: over a
+//! step, Delta(1/2 v^T M v + 1/2 q^T K q) = dt vbar^T (Fbar - C vbar) exactly, with vbar, Fbar
+//! the step averages. The dissipated energy accumulates dt vbar^T C vbar plus the Coulomb work,
+//! the motor work dt vbar_theta tau_m. For gamma = 1/2, beta = 1/4, mechanical + dissipated -
+//! motor work is therefore constant to round-off; other constants add their algorithmic
+//! dissipation to the residual.
+
+use crate::band::{ArrowSolver, BandCholesky, dot};
+use crate::beam::BeamModel;
+use crate::friction::{Friction, Transition, TransitionKind};
+use crate::impact::{Impact, modal_impact};
+use crate::modes::{Hub, Modes, modes};
+use crate::newmark::{Newmark, split_interval};
+use crate::params::{ParamError, Params};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Errors of the simulator.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimError {
+    /// A parameter is out of range.
+    Param(ParamError),
+    /// An argument of a call is invalid (h <= 0, NaN torque, ...).
+    Argument(String),
+    /// A numerical failure (a matrix is not positive definite, a non-finite state).
+    Numerical(String),
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Param(e) => write!(f, "{e}"),
+            SimError::Argument(s) => write!(f, "invalid argument: {s}"),
+            SimError::Numerical(s) => write!(f, "numerical failure: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+impl From<ParamError> for SimError {
+    fn from(e: ParamError) -> Self {
+        SimError::Param(e)
+    }
+}
+
+/// The complete dynamic state, as plain data: saving and restoring it continues a run
+/// bit-identically.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct State {
+    /// Simulation time since the end of the impact (s).
+    pub time: f64,
+    /// Hub angle theta (rad); the held angle theta_b while stuck.
+    pub theta: f64,
+    /// Hub speed (rad/s); 0 while stuck.
+    pub theta_dot: f64,
+    /// Hub acceleration (rad/s^2); 0 while stuck.
+    pub theta_ddot: f64,
+    /// Beam DOFs q_B (m, rad).
+    pub q: Vec<f64>,
+    /// Beam DOF rates (m/s, rad/s).
+    pub v: Vec<f64>,
+    /// Beam DOF accelerations (m/s^2, rad/s^2).
+    pub a: Vec<f64>,
+    /// Whether the hub is held by static friction.
+    pub stuck: bool,
+    /// Direction (+1 or -1) of the current or last slip.
+    pub slip_dir: f64,
+    /// Hub motor torque tau_m the accelerations were computed with (N m).
+    pub hub_torque: f64,
+    /// Dynamic Coulomb torque the accelerations were computed with (N m); 0 while stuck.
+    pub coulomb: f64,
+    /// Energy dissipated by Rayleigh damping, viscous and Coulomb friction and stick capture
+    /// since t = 0 (J).
+    pub dissipated: f64,
+    /// Work done by the hub motor torque since t = 0 (J).
+    pub motor_work: f64,
+    /// Every stick/slip transition so far.
+    pub transitions: Vec<Transition>,
+    /// Internal Newmark steps taken.
+    pub steps: u64,
+}
+
+/// Outputs, readable at any time (names as the FMU variables).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Outputs {
+    /// theta (rad).
+    pub hub_angle: f64,
+    /// theta' (rad/s).
+    pub hub_speed: f64,
+    /// w(L) (m).
+    pub tip_deflection: f64,
+    /// dw(L)/dt (m/s).
+    pub tip_deflection_rate: f64,
+    /// L theta + w(L) (m).
+    pub tip_position: f64,
+    /// EI w''(0) (N m).
+    pub root_moment: f64,
+    /// tau_drive = tau_m - M_JB q_B'' (N m).
+    pub hub_drive_torque: f64,
+    /// Hub friction torque: the static reaction -tau_drive while stuck, the Coulomb plus
+    /// viscous torque while slipping (N m).
+    pub friction_torque: f64,
+    /// Whether the hub is stuck.
+    pub stuck: bool,
+    /// Number of stick/slip transitions so far.
+    pub stick_slip_transitions: u64,
+    /// 1/2 q_B'^T M_BB q_B' (J).
+    pub beam_kinetic_energy: f64,
+    /// Kinetic + strain energy (J).
+    pub mechanical_energy: f64,
+    /// Dissipated energy, accumulated (J).
+    pub dissipated_energy: f64,
+    /// Work of the hub torque, accumulated (J).
+    pub motor_work: f64,
+}
+
+/// Constants derived from the parameters at construction.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Derived {
+    /// e used (1).
+    pub restitution: f64,
+    /// T_MH (s).
+    pub contact_time: f64,
+    /// T (s).
+    pub pulse_duration: f64,
+    /// Impulse P (N s).
+    pub impulse: f64,
+    /// Clamped omega1 (rad/s).
+    pub omega1: f64,
+    /// Clamped omega2 (rad/s).
+    pub omega2: f64,
+    /// b1 (1/s), eq. (14).
+    pub rayleigh_b1: f64,
+    /// b2 (s), eq. (14).
+    pub rayleigh_b2: f64,
+}
+
+/// Factors of the Newmark effective matrices for one step size.
+#[derive(Clone, Debug)]
+struct StepFactor {
+    dt: f64,
+    /// Slipping: [[M_JJ + gamma dt Fv, M_JB], [M_JB^T, S_BB]]; its block factor serves stuck.
+    arrow: ArrowSolver,
+}
+
+/// How many step sizes keep their factors (the internal step, a master's last partial step,
+/// and a few more for variable communication steps).
+const FACTOR_CACHE: usize = 4;
+
+/// The flexible-arm simulator. `Send`, no global state.
+#[derive(Clone, Debug)]
+pub struct Simulator {
+    params: Params,
+    model: BeamModel,
+    newmark: Newmark,
+    friction: Friction,
+    clamped: Modes,
+    impact: Impact,
+    derived: Derived,
+    /// Mass-matrix factors (stuck: the block; slipping: the arrow), for consistent
+    /// accelerations.
+    mass: ArrowSolver,
+    factors: Vec<StepFactor>,
+    state: State,
+    initial_energy: f64,
+    // scratch
+    r: Vec<f64>,
+    t1: Vec<f64>,
+    v_old: Vec<f64>,
+}
+
+impl Simulator {
+    /// Builds the model, the impact initial state and the factorisations. Validates `params`.
+    pub fn new(params: Params) -> Result<Self, SimError> {
+        params.validate()?;
+        let mut model = BeamModel::new(&params);
+        let n_modes = (params.impact_modes as usize).max(2);
+        let clamped = modes(&model, Hub::Clamped, n_modes).map_err(SimError::Numerical)?;
+        let (w1, w2) = (clamped.omega[0], clamped.omega[1]);
+        model.set_rayleigh(w1, w2, params.zeta1, params.zeta2);
+        let zeta = impact_zetas(&params);
+        let impact = modal_impact(&model, &clamped, &zeta, &params, params.impact_velocity);
+        let mass = ArrowSolver::new(
+            model.m_jj,
+            &model.m_jb,
+            model.m_bb.cholesky().map_err(SimError::Numerical)?,
+        )
+        .map_err(SimError::Numerical)?;
+        let nb = model.nb();
+        let derived = Derived {
+            restitution: impact.restitution,
+            contact_time: impact.contact_time,
+            pulse_duration: impact.pulse_duration,
+            impulse: impact.impulse,
+            omega1: w1,
+            omega2: w2,
+            rayleigh_b1: model.b1,
+            rayleigh_b2: model.b2,
+        };
+        let state = State {
+            time: 0.0,
+            theta: 0.0,
+            theta_dot: 0.0,
+            theta_ddot: 0.0,
+            q: impact.q_b.clone(),
+            v: impact.v_b.clone(),
+            a: vec![0.0; nb],
+            stuck: true,
+            slip_dir: 1.0,
+            hub_torque: 0.0,
+            coulomb: 0.0,
+            dissipated: 0.0,
+            motor_work: 0.0,
+            transitions: Vec::new(),
+            steps: 0,
+        };
+        let mut sim = Self {
+            friction: Friction::new(&params),
+            newmark: Newmark {
+                gamma: params.newmark_gamma,
+                beta: params.newmark_beta,
+            },
+            params,
+            model,
+            clamped,
+            impact,
+            derived,
+            mass,
+            factors: Vec::new(),
+            state,
+            initial_energy: 0.0,
+            r: vec![0.0; nb],
+            t1: vec![0.0; nb],
+            v_old: vec![0.0; nb],
+        };
+        sim.consistent_acceleration();
+        sim.initial_energy = sim.mechanical_energy();
+        sim.check_break_away();
+        let dt = sim.params.internal_step;
+        sim.factor(dt)?;
+        Ok(sim)
+    }
+
+    /// Parameters in use.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The FE model.
+    pub fn model(&self) -> &BeamModel {
+        &self.model
+    }
+
+    /// The clamped modes computed at construction (at least max(impact_modes, 2)).
+    pub fn clamped_modes(&self) -> &Modes {
+        &self.clamped
+    }
+
+    /// The impact that set the initial state.
+    pub fn impact(&self) -> &Impact {
+        &self.impact
+    }
+
+    /// Derived constants.
+    pub fn derived(&self) -> Derived {
+        self.derived
+    }
+
+    /// Current time (s).
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Mechanical energy at t = 0 (J).
+    pub fn initial_energy(&self) -> f64 {
+        self.initial_energy
+    }
+
+    /// The state, as plain data.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Every stick/slip transition so far.
+    pub fn transitions(&self) -> &[Transition] {
+        &self.state.transitions
+    }
+
+    /// Restores a state saved from a simulator with the same parameters.
+    pub fn set_state(&mut self, s: State) -> Result<(), SimError> {
+        let nb = self.model.nb();
+        if s.q.len() != nb || s.v.len() != nb || s.a.len() != nb {
+            return Err(SimError::Argument(format!(
+                "state has {} beam DOFs, the model {nb}",
+                s.q.len()
+            )));
+        }
+        let finite = [
+            s.time,
+            s.theta,
+            s.theta_dot,
+            s.theta_ddot,
+            s.slip_dir,
+            s.hub_torque,
+            s.coulomb,
+            s.dissipated,
+            s.motor_work,
+        ]
+        .iter()
+        .chain(&s.q)
+        .chain(&s.v)
+        .chain(&s.a)
+        .all(|x| x.is_finite());
+        if !finite || s.slip_dir.abs() != 1.0 {
+            return Err(SimError::Argument("state holds non-finite values".into()));
+        }
+        self.state = s;
+        Ok(())
+    }
+
+    /// Changes a tunable parameter (friction limits and stick thresholds) mid-run.
+    pub fn set_tunable(&mut self, name: &str, value: f64) -> Result<(), SimError> {
+        let info = Params::info(name)
+            .ok_or_else(|| SimError::Argument(format!("unknown parameter '{name}'")))?;
+        if !info.tunable {
+            return Err(SimError::Argument(format!(
+                "parameter '{name}' is fixed after initialisation"
+            )));
+        }
+        let mut p = self.params.clone();
+        p.set(name, value)?;
+        p.validate()?;
+        self.friction = Friction::new(&p);
+        self.params = p;
+        Ok(())
+    }
+
+    /// Advances by `h` > 0 seconds with the hub torque `hub_torque` (N m) held over the
+    /// interval, landing exactly on `time + h`. On error the state is unchanged.
+    pub fn advance(&mut self, h: f64, hub_torque: f64) -> Result<(), SimError> {
+        if !h.is_finite() || h <= 0.0 {
+            return Err(SimError::Argument(format!(
+                "step h = {h} must be finite and > 0"
+            )));
+        }
+        if !hub_torque.is_finite() {
+            return Err(SimError::Argument(format!(
+                "hub_torque = {hub_torque} must be finite"
+            )));
+        }
+        let backup = self.state.clone();
+        let t_end = self.state.time + h;
+        if hub_torque.to_bits() != self.state.hub_torque.to_bits() {
+            self.state.hub_torque = hub_torque;
+            self.consistent_acceleration();
+            self.check_break_away();
+        }
+        let dt = self.params.internal_step;
+        let (n, last) = split_interval(h, dt);
+        for i in 0..n {
+            let step = if i + 1 == n { last } else { dt };
+            if let Err(e) = self.step(step) {
+                self.state = backup;
+                return Err(e);
+            }
+        }
+        if !self.state.theta.is_finite() || !self.state.q.iter().all(|x| x.is_finite()) {
+            self.state = backup;
+            return Err(SimError::Numerical("state became non-finite".into()));
+        }
+        self.state.time = t_end;
+        Ok(())
+    }
+
+    /// The outputs at the current state.
+    pub fn outputs(&self) -> Outputs {
+        let s = &self.state;
+        let tip = self.model.tip();
+        let beam_ke = 0.5 * self.model.m_bb.quad(&s.v);
+        let tau_drive = s.hub_torque - dot(&self.model.m_jb, &s.a);
+        let friction = if s.stuck {
+            -tau_drive
+        } else {
+            s.coulomb - self.model.fv * s.theta_dot
+        };
+        Outputs {
+            hub_angle: s.theta,
+            hub_speed: s.theta_dot,
+            tip_deflection: s.q[tip],
+            tip_deflection_rate: s.v[tip],
+            tip_position: self.params.L * s.theta + s.q[tip],
+            root_moment: self.model.ei * self.model.root_curvature(&s.q),
+            hub_drive_torque: tau_drive,
+            friction_torque: friction,
+            stuck: s.stuck,
+            stick_slip_transitions: s.transitions.len() as u64,
+            beam_kinetic_energy: beam_ke,
+            mechanical_energy: self.mechanical_energy(),
+            dissipated_energy: s.dissipated,
+            motor_work: s.motor_work,
+        }
+    }
+
+    /// Kinetic + strain energy: 1/2 v^T M v + 1/2 q^T K q over the full DOFs (J).
+    pub fn mechanical_energy(&self) -> f64 {
+        let s = &self.state;
+        0.5 * self.model.m_jj * s.theta_dot * s.theta_dot
+            + s.theta_dot * dot(&self.model.m_jb, &s.v)
+            + 0.5 * self.model.m_bb.quad(&s.v)
+            + 0.5 * self.model.k_bb.quad(&s.q)
+    }
+
+    /// Index into the factor cache for step `dt`, factoring if needed.
+    fn factor(&mut self, dt: f64) -> Result<usize, SimError> {
+        if let Some(i) = self
+            .factors
+            .iter()
+            .position(|f| f.dt.to_bits() == dt.to_bits())
+        {
+            return Ok(i);
+        }
+        let m = &self.model;
+        let s_bb = self.newmark.effective(&m.m_bb, &m.k_bb, m.b1, m.b2, dt);
+        let block: BandCholesky = s_bb.cholesky().map_err(SimError::Numerical)?;
+        let arrow = ArrowSolver::new(m.m_jj + self.newmark.gamma * dt * m.fv, &m.m_jb, block)
+            .map_err(SimError::Numerical)?;
+        if self.factors.len() == FACTOR_CACHE {
+            // keep the internal step's factor (slot 0) and replace the oldest of the others
+            self.factors.remove(1);
+        }
+        self.factors.push(StepFactor { dt, arrow });
+        Ok(self.factors.len() - 1)
+    }
+
+    /// `r = -K q - C v` for the beam block (C = b1 M + b2 K): -K (q + b2 v) - b1 M v.
+    fn elastic_residual(model: &BeamModel, q: &[f64], v: &[f64], r: &mut [f64], t1: &mut [f64]) {
+        for i in 0..q.len() {
+            t1[i] = q[i] + model.b2 * v[i];
+        }
+        model.k_bb.mul_vec(t1, r);
+        model.m_bb.mul_vec(v, t1);
+        for i in 0..q.len() {
+            r[i] = -r[i] - model.b1 * t1[i];
+        }
+    }
+
+    /// Accelerations consistent with the current q, v and loads (M a = F - C v - K q).
+    fn consistent_acceleration(&mut self) {
+        let s = &mut self.state;
+        Self::elastic_residual(&self.model, &s.q, &s.v, &mut self.r, &mut self.t1);
+        if s.stuck {
+            self.mass.block.solve_in_place(&mut self.r);
+            s.theta_ddot = 0.0;
+        } else {
+            let r_theta = s.hub_torque + s.coulomb - self.model.fv * s.theta_dot;
+            s.theta_ddot = self.mass.solve_in_place(r_theta, &mut self.r);
+        }
+        s.a.copy_from_slice(&self.r);
+    }
+
+    /// Stick -> slip check on tau_drive at the current state; switches configuration.
+    fn check_break_away(&mut self) {
+        if !self.state.stuck {
+            return;
+        }
+        let tau_drive = self.state.hub_torque - dot(&self.model.m_jb, &self.state.a);
+        if let Some(dir) = self.friction.breaks_away(tau_drive) {
+            let s = &mut self.state;
+            s.stuck = false;
+            s.slip_dir = dir;
+            s.theta_dot = 0.0;
+            s.coulomb = self.friction.coulomb(0.0, dir);
+            let kind = if dir > 0.0 {
+                TransitionKind::SlipPositive
+            } else {
+                TransitionKind::SlipNegative
+            };
+            s.transitions.push(Transition {
+                time: s.time,
+                kind,
+                value: tau_drive,
+            });
+            self.consistent_acceleration();
+        }
+    }
+
+    /// Slip -> stick check; switches configuration and books the hub's kinetic energy.
+    fn check_stick(&mut self) {
+        let s = &self.state;
+        if s.stuck {
+            return;
+        }
+        let beam_ke = 0.5 * self.model.m_bb.quad(&s.v);
+        if self.friction.sticks(s.theta_dot, beam_ke) {
+            let w = s.theta_dot;
+            // KE(full) - KE(stuck): what static friction absorbs when it catches the hub
+            let jump = 0.5 * self.model.m_jj * w * w + w * dot(&self.model.m_jb, &s.v);
+            let s = &mut self.state;
+            s.dissipated += jump;
+            s.transitions.push(Transition {
+                time: s.time,
+                kind: TransitionKind::Stick,
+                value: w,
+            });
+            s.stuck = true;
+            s.theta_dot = 0.0;
+            s.theta_ddot = 0.0;
+            s.coulomb = 0.0;
+            self.consistent_acceleration();
+        }
+    }
+
+    /// One Newmark step of length dt in the current configuration, then the transition checks.
+    fn step(&mut self, dt: f64) -> Result<(), SimError> {
+        let fi = self.factor(dt)?;
+        let nm = self.newmark;
+        let model = &self.model;
+        let f = &self.factors[fi].arrow;
+        let s = &mut self.state;
+        self.v_old.copy_from_slice(&s.v);
+        let w_old = s.theta_dot;
+        nm.predict(dt, &mut s.q, &mut s.v, &s.a);
+        Self::elastic_residual(model, &s.q, &s.v, &mut self.r, &mut self.t1);
+        let coulomb_old = s.coulomb;
+        if s.stuck {
+            f.block.solve_in_place(&mut self.r);
+        } else {
+            nm.predict1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
+            // Coulomb sign from the speed at the start of the step (explicit in the sign)
+            s.coulomb = self.friction.coulomb(w_old, s.slip_dir);
+            let r_theta = s.hub_torque + s.coulomb - model.fv * s.theta_dot;
+            s.theta_ddot = f.solve_in_place(r_theta, &mut self.r);
+            nm.correct1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
+        }
+        s.a.copy_from_slice(&self.r);
+        nm.correct(dt, &mut s.q, &mut s.v, &s.a);
+        // energy bookkeeping with step averages
+        for (vo, vn) in self.v_old.iter_mut().zip(&s.v) {
+            *vo = 0.5 * (*vo + vn);
+        }
+        let vbar = &self.v_old;
+        let mut diss = model.b1 * model.m_bb.quad(vbar) + model.b2 * model.k_bb.quad(vbar);
+        if !s.stuck {
+            let wbar = 0.5 * (w_old + s.theta_dot);
+            diss += model.fv * wbar * wbar - wbar * 0.5 * (coulomb_old + s.coulomb);
+            s.motor_work += dt * wbar * s.hub_torque;
+        }
+        s.dissipated += dt * diss;
+        s.time += dt;
+        s.steps += 1;
+        if s.stuck {
+            self.check_break_away();
+        } else {
+            if s.theta_dot != 0.0 {
+                s.slip_dir = s.theta_dot.signum();
+            }
+            self.check_stick();
+        }
+        Ok(())
+    }
+}
+
+/// Damping ratios of the modes used in the impact response: zeta1, zeta2, zeta3 from the
+/// parameters for modes 1-3 and zeta3 for every higher mode (the paper measured three; the
+/// spec's all-mode reference e = 0.32266 uses this convention). The Rayleigh matrix of the
+/// time integration would instead give higher modes b1/(2 omega) + b2 omega/2, which exceeds
+/// 1 (overdamped) for the top FE modes.
+pub fn impact_zetas(p: &Params) -> Vec<f64> {
+    (0..p.impact_modes as usize)
+        .map(|n| match n {
+            0 => p.zeta1,
+            1 => p.zeta2,
+            _ => p.zeta3,
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assert_send<T: Send>() {}
+
+    #[test]
+    fn simulator_is_send_and_lands_exactly() {
+        assert_send::<Simulator>();
+        let mut sim = Simulator::new(Params::default()).unwrap();
+        sim.advance(0.00125, 0.0).unwrap();
+        assert_eq!(sim.time(), 0.00125);
+        assert_eq!(sim.state().steps, 13);
+        assert!(sim.advance(0.0, 0.0).is_err());
+        assert!(sim.advance(f64::NAN, 0.0).is_err());
+        assert!(sim.advance(1e-3, f64::INFINITY).is_err());
+        assert_eq!(sim.time(), 0.00125);
+    }
+
+    #[test]
+    fn state_round_trip_continues_identically() {
+        let mut a = Simulator::new(Params::default()).unwrap();
+        a.advance(0.05, 0.01).unwrap();
+        let saved = a.state().clone();
+        a.advance(0.2, 0.02).unwrap();
+        let out_a = a.outputs();
+        let mut b = Simulator::new(Params::default()).unwrap();
+        b.set_state(serde_json::from_str(&serde_json::to_string(&saved).unwrap()).unwrap())
+            .unwrap();
+        b.advance(0.2, 0.02).unwrap();
+        assert_eq!(format!("{:?}", out_a), format!("{:?}", b.outputs()));
+    }
+}

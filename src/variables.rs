@@ -1,0 +1,474 @@
+//! The one variable table: name, value reference, type, causality, variability, initial,
+//! unit, description and start of every variable the FMU exposes. It drives
+//! modelDescription.xml, `fmi2Get*/fmi2Set*`, the CLI's CSV columns and the documentation.
+//!
+//! Adding a variable is one edit here (or in [`crate::params`] for a parameter); the test
+//! `model_description_is_current` fails when the checked-in XML is stale.
+
+use crate::params::{Kind, PARAMS, ParamInfo};
+use crate::simulator::{Derived, Outputs};
+use std::sync::LazyLock;
+
+/// FMI base type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    /// fmi2Real.
+    Real,
+    /// fmi2Integer.
+    Integer,
+    /// fmi2Boolean.
+    Boolean,
+}
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// A parameter the user sets.
+    Parameter,
+    /// A constant computed from the parameters at initialisation.
+    CalculatedParameter,
+    /// An input from the master.
+    Input,
+    /// An output to the master.
+    Output,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Fixed after initialisation.
+    Fixed,
+    /// May change between steps.
+    Tunable,
+    /// Changes only at events (Integer, Boolean outputs).
+    Discrete,
+    /// Changes continuously.
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is the value.
+    Exact,
+    /// Computed in initialisation; no start value.
+    Calculated,
+}
+
+/// Where a variable's value lives.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// A [`crate::params::Params`] field.
+    Param(&'static ParamInfo),
+    /// The hub motor torque input tau_m.
+    HubTorque,
+    /// A simulator output.
+    Output(fn(&Outputs) -> f64),
+    /// A derived constant.
+    Derived(fn(&Derived) -> f64),
+}
+
+/// One row of the variable table.
+#[derive(Clone, Copy)]
+pub struct Variable {
+    /// Name (FMU variable name and CSV column).
+    pub name: &'static str,
+    /// Value reference.
+    pub vr: u32,
+    /// FMI type.
+    pub ty: VarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial`, when the attribute is written.
+    pub initial: Option<Initial>,
+    /// Unit ("" for none; "1" for dimensionless).
+    pub unit: &'static str,
+    /// Description.
+    pub description: &'static str,
+    /// Start value, where FMI requires or allows one.
+    pub start: Option<f64>,
+    /// Where the value lives.
+    pub access: Access,
+}
+
+impl std::fmt::Debug for Variable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Variable({} vr={})", self.name, self.vr)
+    }
+}
+
+impl Variable {
+    /// Minimum value, from the parameter range.
+    pub fn min(&self) -> Option<f64> {
+        match self.access {
+            Access::Param(p) => p.range.min(),
+            _ => None,
+        }
+    }
+
+    /// Maximum value, from the parameter range.
+    pub fn max(&self) -> Option<f64> {
+        match self.access {
+            Access::Param(p) => p.range.max(),
+            _ => None,
+        }
+    }
+}
+
+/// First value reference of each group.
+pub const VR_PARAMS: u32 = 1;
+/// Value reference of `hub_torque`.
+pub const VR_HUB_TORQUE: u32 = 100;
+/// First value reference of the outputs.
+pub const VR_OUTPUTS: u32 = 200;
+/// First value reference of the calculated parameters.
+pub const VR_DERIVED: u32 = 300;
+
+/// (name, type, unit, description, getter) of the outputs, in table order.
+#[allow(clippy::type_complexity)]
+const OUTPUTS: &[(&str, VarType, &str, &str, fn(&Outputs) -> f64)] = &[
+    ("hub_angle", VarType::Real, "rad", "Hub angle theta", |o| {
+        o.hub_angle
+    }),
+    (
+        "hub_speed",
+        VarType::Real,
+        "rad/s",
+        "Hub angular speed theta'",
+        |o| o.hub_speed,
+    ),
+    (
+        "tip_deflection",
+        VarType::Real,
+        "m",
+        "Elastic tip deflection w(L) from the rigid-body line",
+        |o| o.tip_deflection,
+    ),
+    (
+        "tip_deflection_rate",
+        VarType::Real,
+        "m/s",
+        "Rate of the elastic tip deflection dw(L)/dt",
+        |o| o.tip_deflection_rate,
+    ),
+    (
+        "tip_position",
+        VarType::Real,
+        "m",
+        "Transverse tip position L theta + w(L)",
+        |o| o.tip_position,
+    ),
+    (
+        "root_moment",
+        VarType::Real,
+        "N.m",
+        "Root bending moment EI w''(0), from element 1's interpolation",
+        |o| o.root_moment,
+    ),
+    (
+        "hub_drive_torque",
+        VarType::Real,
+        "N.m",
+        "Torque of motor and beam on the hub, tau_m - M_JB q_B''",
+        |o| o.hub_drive_torque,
+    ),
+    (
+        "friction_torque",
+        VarType::Real,
+        "N.m",
+        "Hub friction torque: static reaction while stuck, Coulomb plus viscous while slipping",
+        |o| o.friction_torque,
+    ),
+    (
+        "stuck",
+        VarType::Boolean,
+        "",
+        "Whether static friction holds the hub",
+        |o| o.stuck as u8 as f64,
+    ),
+    (
+        "stick_slip_transitions",
+        VarType::Integer,
+        "",
+        "Number of stick/slip transitions so far",
+        |o| o.stick_slip_transitions as f64,
+    ),
+    (
+        "beam_kinetic_energy",
+        VarType::Real,
+        "J",
+        "Beam kinetic energy 1/2 q_B'^T M_BB q_B' (elastic motion, tip mass included)",
+        |o| o.beam_kinetic_energy,
+    ),
+    (
+        "mechanical_energy",
+        VarType::Real,
+        "J",
+        "Kinetic plus strain energy of hub, beam and tip mass",
+        |o| o.mechanical_energy,
+    ),
+    (
+        "dissipated_energy",
+        VarType::Real,
+        "J",
+        "Energy dissipated by Rayleigh damping, viscous and Coulomb friction and stick capture, accumulated",
+        |o| o.dissipated_energy,
+    ),
+    (
+        "motor_work",
+        VarType::Real,
+        "J",
+        "Work of the hub torque input, accumulated",
+        |o| o.motor_work,
+    ),
+];
+
+#[allow(clippy::type_complexity)]
+const DERIVED: &[(&str, &str, &str, fn(&Derived) -> f64)] = &[
+    (
+        "restitution",
+        "1",
+        "Coefficient of restitution e used (energy balance or override)",
+        |d| d.restitution,
+    ),
+    (
+        "contact_time",
+        "s",
+        "Hertz contact time T_MH, eq. (24)",
+        |d| d.contact_time,
+    ),
+    (
+        "pulse_duration",
+        "s",
+        "Force-pulse length T = 1.0873 T_MH",
+        |d| d.pulse_duration,
+    ),
+    ("impulse", "N.s", "Impact impulse m_b (1 + e) |v0|", |d| {
+        d.impulse
+    }),
+    ("omega1", "rad/s", "First clamped natural frequency", |d| {
+        d.omega1
+    }),
+    ("omega2", "rad/s", "Second clamped natural frequency", |d| {
+        d.omega2
+    }),
+    (
+        "rayleigh_b1",
+        "1/s",
+        "Mass-proportional Rayleigh coefficient b1, eq. (14)",
+        |d| d.rayleigh_b1,
+    ),
+    (
+        "rayleigh_b2",
+        "s",
+        "Stiffness-proportional Rayleigh coefficient b2, eq. (14)",
+        |d| d.rayleigh_b2,
+    ),
+];
+
+fn build() -> Vec<Variable> {
+    let mut v = Vec::new();
+    for (i, p) in PARAMS.iter().enumerate() {
+        v.push(Variable {
+            name: p.name,
+            vr: VR_PARAMS + i as u32,
+            ty: match p.kind {
+                Kind::Real => VarType::Real,
+                Kind::Integer => VarType::Integer,
+            },
+            causality: Causality::Parameter,
+            variability: if p.tunable {
+                Variability::Tunable
+            } else {
+                Variability::Fixed
+            },
+            initial: Some(Initial::Exact),
+            unit: p.unit,
+            description: p.description.trim(),
+            start: Some(p.default),
+            access: Access::Param(p),
+        });
+    }
+    v.push(Variable {
+        name: "hub_torque",
+        vr: VR_HUB_TORQUE,
+        ty: VarType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        unit: "N.m",
+        description: "Hub motor torque tau_m, held over each communication step",
+        start: Some(0.0),
+        access: Access::HubTorque,
+    });
+    for (i, &(name, ty, unit, desc, get)) in OUTPUTS.iter().enumerate() {
+        v.push(Variable {
+            name,
+            vr: VR_OUTPUTS + i as u32,
+            ty,
+            causality: Causality::Output,
+            variability: if ty == VarType::Real {
+                Variability::Continuous
+            } else {
+                Variability::Discrete
+            },
+            initial: Some(Initial::Calculated),
+            unit,
+            description: desc,
+            start: None,
+            access: Access::Output(get),
+        });
+    }
+    for (i, &(name, unit, desc, get)) in DERIVED.iter().enumerate() {
+        v.push(Variable {
+            name,
+            vr: VR_DERIVED + i as u32,
+            ty: VarType::Real,
+            causality: Causality::CalculatedParameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Calculated),
+            unit,
+            description: desc,
+            start: None,
+            access: Access::Derived(get),
+        });
+    }
+    v
+}
+
+static TABLE: LazyLock<Vec<Variable>> = LazyLock::new(build);
+
+/// The variable table (immutable, built once).
+pub fn variables() -> &'static [Variable] {
+    &TABLE
+}
+
+/// The row with value reference `vr`.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    variables().iter().find(|v| v.vr == vr)
+}
+
+/// The row named `name`.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    variables().iter().find(|v| v.name == name)
+}
+
+/// The outputs, in table order: the CLI's CSV columns after `time`.
+pub fn outputs() -> impl Iterator<Item = &'static Variable> {
+    variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+}
+
+/// Formats an output value for CSV: Booleans and Integers as integers, Reals round-trip.
+pub fn format_value(v: &Variable, x: f64) -> String {
+    match v.ty {
+        VarType::Real => format!("{x:e}"),
+        VarType::Integer | VarType::Boolean => format!("{}", x as i64),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_and_vrs_are_unique() {
+        let t = variables();
+        let names: HashSet<_> = t.iter().map(|v| v.name).collect();
+        let vrs: HashSet<_> = t.iter().map(|v| v.vr).collect();
+        assert_eq!(names.len(), t.len());
+        assert_eq!(vrs.len(), t.len());
+        assert_eq!(outputs().count(), 14);
+        assert_eq!(by_name("stuck").unwrap().ty, VarType::Boolean);
+        assert_eq!(by_name("elements").unwrap().ty, VarType::Integer);
+        assert_eq!(by_vr(VR_HUB_TORQUE).unwrap().name, "hub_torque");
+    }
+
+    #[test]
+    fn output_getters_read_their_own_field() {
+        let sim = crate::Simulator::new(crate::Params::default()).unwrap();
+        let o = sim.outputs();
+        let json = serde_json::to_value(o).unwrap();
+        for v in outputs() {
+            let Access::Output(get) = v.access else {
+                panic!()
+            };
+            let want = &json[v.name];
+            let want = want
+                .as_f64()
+                .or_else(|| want.as_bool().map(|b| b as u8 as f64))
+                .unwrap();
+            assert_eq!(get(&o), want, "{}", v.name);
+        }
+        let d = serde_json::to_value(sim.derived()).unwrap();
+        for v in variables() {
+            if let Access::Derived(get) = v.access {
+                assert_eq!(
+                    get(&sim.derived()),
+                    d[v.name].as_f64().unwrap(),
+                    "{}",
+                    v.name
+                );
+            }
+        }
+    }
+}
+
+/// Markdown tables of the parameters, the input, the outputs and the calculated parameters
+/// (for README.md; `flexarm tables` prints them and a test keeps the README current).
+pub fn markdown_tables() -> String {
+    let mut s = String::new();
+    let section = |s: &mut String, title: &str, c: Causality, with_default: bool| {
+        s.push_str(&format!("#### {title}\n\n"));
+        if with_default {
+            s.push_str("| name | unit | default | variability | description |\n|---|---|---|---|---|\n");
+        } else {
+            s.push_str("| name | unit | type | description |\n|---|---|---|---|\n");
+        }
+        for v in variables().iter().filter(|v| v.causality == c) {
+            let unit = if v.unit.is_empty() { "-" } else { v.unit };
+            let desc = v.description.replace('|', "\\|");
+            if with_default {
+                let var = match v.variability {
+                    Variability::Tunable => "tunable",
+                    _ => "fixed",
+                };
+                let start = v.start.map(format_number).unwrap_or_default();
+                s.push_str(&format!(
+                    "| `{}` | {unit} | {start} | {var} | {desc} |\n",
+                    v.name
+                ));
+            } else {
+                s.push_str(&format!(
+                    "| `{}` | {unit} | {:?} | {desc} |\n",
+                    v.name, v.ty
+                ));
+            }
+        }
+        s.push('\n');
+    };
+    section(&mut s, "Parameters", Causality::Parameter, true);
+    section(&mut s, "Input", Causality::Input, false);
+    section(&mut s, "Outputs (CSV columns after `time`, s)", Causality::Output, false);
+    section(
+        &mut s,
+        "Calculated parameters",
+        Causality::CalculatedParameter,
+        false,
+    );
+    s
+}
+
+/// A number as people write it: plain for moderate magnitudes, exponent form otherwise
+/// (shortest round-trip digits either way).
+pub fn format_number(x: f64) -> String {
+    if x != 0.0 && !(1e-3..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}

@@ -13,6 +13,7 @@ pub mod newmark;
 pub mod params;
 pub mod plot;
 pub mod simulator;
+pub mod sweep;
 pub mod variables;
 
 pub use params::Params;

@@ -6,6 +6,7 @@ use flexarm::modes::{Hub, modes};
 use flexarm::params::Params;
 use flexarm::plot::{Panel, stacked};
 use flexarm::simulator::Simulator;
+use flexarm::sweep;
 use flexarm::variables::{self, Access};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -84,6 +85,29 @@ enum Cmd {
         #[arg(long)]
         out: PathBuf,
         /// PNG plot of hub angle and tip deflection.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// Sweep impact velocities in parallel; one CSV row per velocity.
+    Sweep {
+        /// Velocities START:STOP:COUNT (m/s), ends included.
+        #[arg(long, allow_hyphen_values = true)]
+        v0: String,
+        /// End time of each run (s).
+        #[arg(long, default_value_t = 4.0)]
+        stop_time: f64,
+        /// Sampling interval for peaks and the first slip time (s).
+        #[arg(long, default_value_t = 1e-3)]
+        output_interval: f64,
+        /// Worker threads (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        #[command(flatten)]
+        p: ParamArgs,
+        /// CSV output file.
+        #[arg(long)]
+        out: PathBuf,
+        /// PNG plot of the key figures against v0.
         #[arg(long)]
         plot: Option<PathBuf>,
     },
@@ -213,34 +237,20 @@ fn run_simulation(
     stop_time: f64,
     interval: f64,
 ) -> Result<(Vec<f64>, Vec<Vec<f64>>), String> {
-    if !interval.is_finite() || interval <= 0.0 {
-        return Err(format!(
-            "--output-interval {interval} must be finite and > 0"
-        ));
-    }
-    if !stop_time.is_finite() || stop_time < 0.0 {
-        return Err(format!("--stop-time {stop_time} must be finite and >= 0"));
-    }
     let mut sim = Simulator::new(params).map_err(|e| e.to_string())?;
     let cols: Vec<_> = variables::outputs().collect();
-    let n = (stop_time / interval).round() as usize;
-    let mut time = Vec::with_capacity(n + 1);
-    let mut data = vec![Vec::with_capacity(n + 1); cols.len()];
-    let mut record = |t: f64, sim: &Simulator| {
-        let o = sim.outputs();
+    let mut time = Vec::new();
+    let mut data = vec![Vec::new(); cols.len()];
+    sweep::sampled(&mut sim, stop_time, interval, |t, o| {
         time.push(t);
         for (c, v) in data.iter_mut().zip(&cols) {
             let Access::Output(get) = v.access else {
                 unreachable!("outputs() yields outputs")
             };
-            c.push(get(&o));
+            c.push(get(o));
         }
-    };
-    record(0.0, &sim);
-    for k in 1..=n {
-        sim.advance(interval, 0.0).map_err(|e| e.to_string())?;
-        record(k as f64 * interval, &sim);
-    }
+    })
+    .map_err(|e| e.to_string())?;
     Ok((time, data))
 }
 
@@ -315,6 +325,84 @@ fn cmd_simulate(
     Ok(())
 }
 
+fn cmd_sweep(
+    spec: &str,
+    stop_time: f64,
+    interval: f64,
+    jobs: Option<usize>,
+    p: &ParamArgs,
+    out: &Path,
+    plot: Option<&Path>,
+) -> Result<(), String> {
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+    use std::io::IsTerminal;
+    let params = load_params(p, None)?;
+    let v0s = sweep::parse_velocities(spec)?;
+    let jobs = jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    if jobs == 0 {
+        return Err("--jobs must be >= 1".into());
+    }
+    let bar = ProgressBar::new(v0s.len() as u64);
+    if std::io::stderr().is_terminal() {
+        bar.set_draw_target(ProgressDrawTarget::stderr());
+        if let Ok(style) =
+            ProgressStyle::with_template("{bar:40} {pos}/{len} velocities, {elapsed}")
+        {
+            bar.set_style(style);
+        }
+    } else {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    let rows = sweep::run_sweep(&params, &v0s, stop_time, interval, jobs, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let mut text = sweep::COLUMNS.join(",");
+    text.push('\n');
+    for r in &rows {
+        text.push_str(&r.csv());
+        text.push('\n');
+    }
+    std::fs::write(out, text).map_err(|e| format!("{}: {e}", out.display()))?;
+    if let Some(png) = plot {
+        let v: Vec<f64> = rows.iter().map(|r| r.v0).collect();
+        let col = |f: fn(&sweep::SweepRow) -> f64| -> Vec<f64> { rows.iter().map(f).collect() };
+        let e = col(|r| r.restitution);
+        let tip = col(|r| r.peak_tip_deflection * 1e3);
+        let mom = col(|r| r.peak_root_moment);
+        let ang = col(|r| r.final_hub_angle.to_degrees());
+        stacked(
+            png,
+            &format!(
+                "flexarm sweep: {} velocities, {stop_time} s each",
+                rows.len()
+            ),
+            "impact velocity v0 (m/s)",
+            &[
+                Panel {
+                    ylabel: "restitution e",
+                    curves: vec![("", &v, &e)],
+                },
+                Panel {
+                    ylabel: "peak |w(L)| (mm)",
+                    curves: vec![("", &v, &tip)],
+                },
+                Panel {
+                    ylabel: "peak |root moment| (N m)",
+                    curves: vec![("", &v, &mom)],
+                },
+                Panel {
+                    ylabel: "final hub angle (deg)",
+                    curves: vec![("", &v, &ang)],
+                },
+            ],
+        )?;
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.cmd {
@@ -333,6 +421,23 @@ fn main() -> ExitCode {
             out,
             plot,
         } => cmd_simulate(*v0, *stop_time, *output_interval, p, out, plot.as_deref()),
+        Cmd::Sweep {
+            v0,
+            stop_time,
+            output_interval,
+            jobs,
+            p,
+            out,
+            plot,
+        } => cmd_sweep(
+            v0,
+            *stop_time,
+            *output_interval,
+            *jobs,
+            p,
+            out,
+            plot.as_deref(),
+        ),
         Cmd::Tables => {
             print!("{}", variables::markdown_tables());
             Ok(())

@@ -6,7 +6,10 @@
 //! acts on theta; the viscous torque -Fv theta' is the C_JJ entry of the damping matrix and is
 //! not added here. Slip -> stick when |theta'| < omega_stick and the beam kinetic energy
 //! 1/2 q_B'^T M_BB q_B' (the full FE expression, tip mass included, not the paper's three-node
-//! approximation of eq. 16) is below KE_stick, both at once.
+//! approximation of eq. 16) is below KE_stick, both at once, and static friction can hold the
+//! hub there (tau_drive of the held hub within [Fs-, Fs+]; without this third condition a hub
+//! whose drive torque sits just past a static limit would stick and break away again at every
+//! internal step).
 
 use crate::params::Params;
 use serde::{Deserialize, Serialize};

@@ -71,8 +71,24 @@ pub fn generalized_eigen(
     Ok(Modes { omega, shapes })
 }
 
-/// Modes of the arm with the hub clamped or free, at most `count` of them.
+/// Modes of the arm with the hub clamped or free, at most `count` of them. Signs are fixed so
+/// that every mode moves the tip in the positive direction (w(L) >= 0), which makes modal
+/// coordinates follow the sign of the load.
 pub fn modes(model: &BeamModel, hub: Hub, count: usize) -> Result<Modes, String> {
+    let tip = match hub {
+        Hub::Clamped => model.tip(),
+        Hub::Free => model.tip() + 1,
+    };
+    let mut md = unsigned_modes(model, hub, count)?;
+    for shape in md.shapes.iter_mut() {
+        if shape[tip] < 0.0 {
+            shape.iter_mut().for_each(|x| *x = -*x);
+        }
+    }
+    Ok(md)
+}
+
+fn unsigned_modes(model: &BeamModel, hub: Hub, count: usize) -> Result<Modes, String> {
     match hub {
         Hub::Clamped => {
             let n = model.nb();

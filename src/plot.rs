@@ -62,6 +62,19 @@ fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// A tick label: plain decimals with a resolution that suits the axis range, exponent form
+/// for very large or small magnitudes.
+fn tick_label(v: f64, (lo, hi): (f64, f64)) -> String {
+    let mag = lo.abs().max(hi.abs());
+    if (1e-2..1e5).contains(&mag) {
+        let span = (hi - lo).abs().max(1e-300);
+        let decimals = (2.0 - span.log10().floor()).clamp(0.0, 6.0) as usize;
+        format!("{v:.decimals$}")
+    } else {
+        format!("{v:.2e}")
+    }
+}
+
 /// Writes `panels` stacked vertically to a PNG at `path`, x axis labelled `xlabel`.
 pub fn stacked(path: &Path, title: &str, xlabel: &str, panels: &[Panel]) -> Result<(), String> {
     ensure_font()?;
@@ -87,7 +100,7 @@ pub fn stacked(path: &Path, title: &str, xlabel: &str, panels: &[Panel]) -> Resu
             .x_desc(xlabel)
             .y_desc(panel.ylabel)
             .label_style(("sans-serif", 15))
-            .y_label_formatter(&|v| format!("{v:.3e}"))
+            .y_label_formatter(&|v| tick_label(*v, yr))
             .draw()
             .map_err(|e| err(&e))?;
         for (k, (legend, x, y)) in panel.curves.iter().enumerate() {
@@ -104,6 +117,7 @@ pub fn stacked(path: &Path, title: &str, xlabel: &str, panels: &[Panel]) -> Resu
         if panel.curves.len() > 1 || !panel.curves[0].0.is_empty() {
             chart
                 .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
                 .background_style(WHITE.mix(0.8))
                 .border_style(BLACK)
                 .label_font(("sans-serif", 15))

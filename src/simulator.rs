@@ -502,6 +502,16 @@ impl Simulator {
         }
         let beam_ke = 0.5 * self.model.m_bb.quad(&s.v);
         if self.friction.sticks(s.theta_dot, beam_ke) {
+            // Static friction must also be able to hold the hub: with the hub held, the beam's
+            // reaction tau_drive has to lie within [Fs-, Fs+]; otherwise the hub would break
+            // away again at once and the model would chatter at the step rate. It keeps
+            // slipping (creeping) instead.
+            Self::elastic_residual(&self.model, &s.q, &s.v, &mut self.r, &mut self.t1);
+            self.mass.block.solve_in_place(&mut self.r);
+            let tau_drive = s.hub_torque - dot(&self.model.m_jb, &self.r);
+            if self.friction.breaks_away(tau_drive).is_some() {
+                return;
+            }
             let w = s.theta_dot;
             // KE(full) - KE(stuck): what static friction absorbs when it catches the hub
             let jump = 0.5 * self.model.m_jj * w * w + w * dot(&self.model.m_jb, &s.v);
@@ -516,7 +526,8 @@ impl Simulator {
             s.theta_dot = 0.0;
             s.theta_ddot = 0.0;
             s.coulomb = 0.0;
-            self.consistent_acceleration();
+            // self.r holds the stuck configuration's consistent acceleration
+            s.a.copy_from_slice(&self.r);
         }
     }
 

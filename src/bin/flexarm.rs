@@ -111,6 +111,21 @@ enum Cmd {
         #[arg(long)]
         plot: Option<PathBuf>,
     },
+    /// Reproduce the paper's cases (v0 = -1.95 and -1.60 m/s, Fig. 8 with and without dynamic
+    /// Coulomb friction, Fig. 10 with Fv = 0.008) as PNG figures and CSV files in a folder.
+    Showcase {
+        /// Output folder.
+        #[arg(long, default_value = "docs/figures")]
+        out_dir: PathBuf,
+        /// End time (s).
+        #[arg(long, default_value_t = 4.0)]
+        stop_time: f64,
+        /// Also write the CSV of every run (STEM_K.csv).
+        #[arg(long)]
+        csv: bool,
+        #[command(flatten)]
+        p: ParamArgs,
+    },
     /// Print the variable tables (parameters, input, outputs) as Markdown.
     Tables,
 }
@@ -403,6 +418,97 @@ fn cmd_sweep(
     Ok(())
 }
 
+/// One showcase figure: a file stem, a title and its curves (legend, parameter overrides).
+type Case = (
+    &'static str,
+    &'static str,
+    Vec<(&'static str, Vec<(&'static str, f64)>)>,
+);
+
+fn cmd_showcase(out_dir: &Path, stop_time: f64, csv: bool, p: &ParamArgs) -> Result<(), String> {
+    let base = load_params(p, None)?;
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let cases: Vec<Case> = vec![
+        (
+            "v0_1.95",
+            "impact at v0 = -1.95 m/s (Table I)",
+            vec![("v0 = -1.95 m/s", vec![("impact_velocity", -1.95)])],
+        ),
+        (
+            "v0_1.60",
+            "impact at v0 = -1.60 m/s (Table I)",
+            vec![("v0 = -1.60 m/s", vec![("impact_velocity", -1.60)])],
+        ),
+        (
+            "fig8_dynamic_coulomb",
+            "Fig. 8: v0 = -1.95 m/s with and without dynamic Coulomb friction",
+            vec![
+                ("with Fd (= |Fs|)", vec![("impact_velocity", -1.95)]),
+                (
+                    "without Fd (Fd = 0)",
+                    vec![
+                        ("impact_velocity", -1.95),
+                        ("dynamic_friction_pos", 0.0),
+                        ("dynamic_friction_neg", 0.0),
+                    ],
+                ),
+            ],
+        ),
+        (
+            "fig10_viscous",
+            "Fig. 10: v0 = -1.95 m/s, viscous hub friction Fv = 0.002 and 0.008 N m s",
+            vec![
+                ("Fv = 0.002", vec![("impact_velocity", -1.95)]),
+                (
+                    "Fv = 0.008",
+                    vec![("impact_velocity", -1.95), ("viscous_friction", 0.008)],
+                ),
+            ],
+        ),
+    ];
+    for (stem, title, curves) in &cases {
+        let mut runs = Vec::new();
+        for (legend, sets) in curves {
+            let mut params = base.clone();
+            for (name, value) in sets {
+                params.set(name, *value).map_err(|e| e.to_string())?;
+            }
+            let (time, data) = run_simulation(params, stop_time, 1e-3)?;
+            if csv {
+                let path = out_dir.join(format!("{stem}_{}.csv", runs.len()));
+                write_csv(&path, &time, &data)?;
+            }
+            let deg: Vec<f64> = column(&data, "hub_angle")
+                .iter()
+                .map(|a| a.to_degrees())
+                .collect();
+            let tip: Vec<f64> = column(&data, "tip_deflection")
+                .iter()
+                .map(|w| w * 1e3)
+                .collect();
+            runs.push((*legend, time, deg, tip));
+        }
+        let png = out_dir.join(format!("{stem}.png"));
+        stacked(
+            &png,
+            title,
+            "time after impact (s)",
+            &[
+                Panel {
+                    ylabel: "hub angle (deg)",
+                    curves: runs.iter().map(|r| (r.0, &r.1[..], &r.2[..])).collect(),
+                },
+                Panel {
+                    ylabel: "tip deflection w(L) (mm)",
+                    curves: runs.iter().map(|r| (r.0, &r.1[..], &r.3[..])).collect(),
+                },
+            ],
+        )?;
+        eprintln!("wrote {}", png.display());
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.cmd {
@@ -438,6 +544,12 @@ fn main() -> ExitCode {
             out,
             plot.as_deref(),
         ),
+        Cmd::Showcase {
+            out_dir,
+            stop_time,
+            p,
+            csv,
+        } => cmd_showcase(out_dir, *stop_time, *csv, p),
         Cmd::Tables => {
             print!("{}", variables::markdown_tables());
             Ok(())

@@ -16,7 +16,7 @@ OUT = ["hub_angle", "hub_speed", "tip_deflection", "stuck", "motor_work",
        "mechanical_energy", "dissipated_energy"]
 
 
-def run(fmu, stop_time=8.0, h=1e-3, kp=6.0, ki=4.0, kd=1.2, max_torque=1.0, v0=-1.95):
+def run(fmu, stop_time=8.0, h=1e-3, kp=15.0, ki=20.0, kd=2.0, max_torque=1.0, v0=-1.95):
     """Runs the closed loop; returns a dict of lists (time, hub_torque and OUT)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave

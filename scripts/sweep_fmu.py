@@ -6,8 +6,8 @@ Writes the same CSV schema as `flexarm sweep`:
   first_slip_time, final_hub_angle, transitions, dissipated_energy
 
 Examples:
-  .venv/bin/python scripts/sweep_fmu.py --v0 -2.5:-0.5:9 --out sweep_fmu.csv
-  .venv/bin/python scripts/sweep_fmu.py --v0 -2.5:-0.5:9 --scheduler tcp://10.0.0.5:8786 --out s.csv
+  .venv/bin/python scripts/sweep_fmu.py --v0=-2.5:-0.5:9 --out sweep_fmu.csv
+  .venv/bin/python scripts/sweep_fmu.py --v0=-2.5:-0.5:9 --scheduler tcp://SCHEDULER_HOST:8786 --out s.csv
 
 Without --scheduler an embedded LocalCluster with --workers processes runs on this machine.
 """

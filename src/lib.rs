@@ -6,10 +6,13 @@
 
 pub mod band;
 pub mod beam;
+pub mod fmi2;
 pub mod friction;
 pub mod impact;
+pub mod model_description;
 pub mod modes;
 pub mod newmark;
+pub mod package;
 pub mod params;
 pub mod plot;
 pub mod simulator;

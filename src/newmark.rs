@@ -7,7 +7,8 @@
 //! gamma = 1/2, beta = 1/4 (average acceleration) is unconditionally stable, second order and
 //! conserves the discrete energy of an undamped linear system exactly.
 
-use crate::band::SymBand;
+use crate::band::{M2, NodeLdl, P2, SymBand, node_rows, pairs, pairs_mut};
+use crate::beam::BeamModel;
 
 /// Newmark constants gamma and beta (1).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,6 +60,273 @@ impl Newmark {
     pub fn correct1(&self, dt: f64, q: &mut f64, v: &mut f64, a_new: f64) {
         *q += self.beta * dt * dt * a_new;
         *v += self.gamma * dt * a_new;
+    }
+}
+
+/// One node of [`StepMatrix`]: everything the fused step reads for node p, in one place so
+/// that both sweeps stream through one array. The blocks (p, p + 1) are the transposes of
+/// node p + 1's `*_prev` and `e` (see [`M2::apply_t`]), so they are not stored.
+#[derive(Clone, Copy, Debug, Default)]
+struct StepNode {
+    /// Diagonal block of K_BB.
+    k_diag: M2,
+    /// Block (p, p - 1) of K_BB.
+    k_prev: M2,
+    /// Diagonal block of C_BB = b1 M_BB + b2 K_BB.
+    c_diag: M2,
+    /// Block (p, p - 1) of C_BB.
+    c_prev: M2,
+    /// E_p of the block LDL^T factor of S_BB.
+    e: M2,
+    /// D_p^-1 of that factor.
+    dinv: M2,
+    /// M_JB on the node's DOFs.
+    m_jb: P2,
+    /// h = D^-1 L^-1 M_JB on the node's DOFs (the hub coupling, slipping only).
+    h: P2,
+}
+
+/// The Newmark effective matrix of one step size dt, factored for the fused step, with the
+/// constant operators K_BB, C_BB and M_JB alongside: the block LDL^T factor of
+/// S_BB = M_BB + gamma dt C_BB + beta dt^2 K_BB (the stuck configuration) and the hub's Schur
+/// data for the slipping one, whose matrix is the arrow `[[s, b^T], [b, S_BB]]` with
+/// `s = M_JJ + gamma dt Fv`, `b = M_JB`.
+///
+/// With `g = L^-1 b` and `h = D^-1 g`: `b^T S_BB^-1 r = h^T z` for `z = L^-1 r` (the forward
+/// sweep's result), the Schur complement is `s - h^T g`, and `S_BB^-1 (r - b x_theta) =
+/// L^-T (D^-1 z - h x_theta)`. So the hub costs one pair product per node and sweep.
+#[derive(Clone, Debug)]
+pub(crate) struct StepMatrix {
+    /// One per node, plus a zero node at the end (the blocks beyond the tip).
+    nodes: Vec<StepNode>,
+    schur: f64,
+}
+
+impl StepMatrix {
+    /// Factors the effective matrices of `model` for step `dt`.
+    pub fn new(nm: &Newmark, model: &BeamModel, dt: f64) -> Result<Self, String> {
+        let s_bb = nm.effective(&model.m_bb, &model.k_bb, model.b1, model.b2, dt);
+        let ldl = NodeLdl::new(&s_bb)?;
+        let k = node_rows(&model.k_bb)?;
+        let c = node_rows(&model.c_bb())?;
+        let mut g = model.m_jb.clone();
+        let gp = pairs_mut(&mut g);
+        ldl.forward(gp);
+        let m_jb = pairs(&model.m_jb);
+        let mut hg = 0.0;
+        let mut nodes: Vec<StepNode> = (0..ldl.nodes.len())
+            .map(|p| {
+                let f = &ldl.nodes[p];
+                let h = f.dinv.mul(P2(gp[p]));
+                hg += (h * P2(gp[p])).sum();
+                StepNode {
+                    k_diag: k[p].diag,
+                    k_prev: k[p].prev,
+                    c_diag: c[p].diag,
+                    c_prev: c[p].prev,
+                    e: f.e,
+                    dinv: f.dinv,
+                    m_jb: P2(m_jb[p]),
+                    h,
+                }
+            })
+            .collect();
+        nodes.push(StepNode::default());
+        let schur = model.m_jj + nm.gamma * dt * model.fv - hg;
+        if !schur.is_finite() || schur <= 0.0 {
+            return Err(format!("hub Schur complement is not positive ({schur:e})"));
+        }
+        Ok(Self { nodes, schur })
+    }
+}
+
+/// What a fused step reports besides the new state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct StepSums {
+    /// `vbar^T C_BB vbar`, vbar the step average of the beam rates.
+    pub damping_power: f64,
+    /// `M_JB a'`, for tau_drive.
+    pub m_jb_a: f64,
+}
+
+impl Newmark {
+    /// One Newmark step of the beam block, fused into two sweeps over the nodes.
+    ///
+    /// On entry `q`, `v`, `a` hold the state at the start of the step; on exit the state at
+    /// its end, and `v_old` the rates at the start. The forward sweep predicts q~, v~ one node
+    /// ahead, forms `r = -K q~ - C v~` and runs the forward substitution on it; the backward
+    /// sweep finishes the solve, corrects q and v and accumulates the step's damping power
+    /// `vbar^T C vbar` and `M_JB a'`.
+    ///
+    /// `hub` is `None` for the stuck configuration (theta held). For the slipping one it is
+    /// `Some(r_theta)`, the hub row's right-hand side `tau + coulomb - Fv theta_dot~`; the
+    /// returned `x_theta` is then the new hub acceleration (0 when stuck).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn fused_step(
+        &self,
+        dt: f64,
+        mat: &StepMatrix,
+        hub: Option<f64>,
+        q: &mut [f64],
+        v: &mut [f64],
+        a: &mut [f64],
+        v_old: &mut [f64],
+    ) -> (f64, StepSums) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked just above).
+            return unsafe {
+                match hub {
+                    None => self.sweeps_avx::<false>(dt, mat, 0.0, q, v, a, v_old),
+                    Some(r) => self.sweeps_avx::<true>(dt, mat, r, q, v, a, v_old),
+                }
+            };
+        }
+        self.fused_step_portable(dt, mat, hub, q, v, a, v_old)
+    }
+
+    /// [`Newmark::fused_step`] compiled for the baseline target only (SSE2 on x86_64).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn fused_step_portable(
+        &self,
+        dt: f64,
+        mat: &StepMatrix,
+        hub: Option<f64>,
+        q: &mut [f64],
+        v: &mut [f64],
+        a: &mut [f64],
+        v_old: &mut [f64],
+    ) -> (f64, StepSums) {
+        match hub {
+            None => self.sweeps::<false>(dt, mat, 0.0, q, v, a, v_old),
+            Some(r) => self.sweeps::<true>(dt, mat, r, q, v, a, v_old),
+        }
+    }
+
+    /// The sweeps compiled with AVX enabled: the same operations in the same order (AVX has no
+    /// fused multiply-add and the compiler does not contract), so the results are bit-identical
+    /// to the baseline build; the three-operand VEX encoding just saves the register copies and
+    /// unaligned loads that SSE2 needs.
+    ///
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn sweeps_avx<const SLIP: bool>(
+        &self,
+        dt: f64,
+        mat: &StepMatrix,
+        r_theta: f64,
+        q: &mut [f64],
+        v: &mut [f64],
+        a: &mut [f64],
+        v_old: &mut [f64],
+    ) -> (f64, StepSums) {
+        self.sweeps::<SLIP>(dt, mat, r_theta, q, v, a, v_old)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn sweeps<const SLIP: bool>(
+        &self,
+        dt: f64,
+        mat: &StepMatrix,
+        r_theta: f64,
+        q: &mut [f64],
+        v: &mut [f64],
+        a: &mut [f64],
+        v_old: &mut [f64],
+    ) -> (f64, StepSums) {
+        let (q, v, a, vo) = (pairs_mut(q), pairs_mut(v), pairs_mut(a), pairs_mut(v_old));
+        let n = mat.nodes.len() - 1;
+        assert!(
+            q.len() == n && v.len() == n && a.len() == n && vo.len() == n,
+            "state length does not match the model"
+        );
+        if n == 0 {
+            let sums = StepSums {
+                damping_power: 0.0,
+                m_jb_a: 0.0,
+            };
+            return (0.0, sums);
+        }
+        let nodes = &mat.nodes[..n + 1];
+        // predictor constants as in `predict`
+        let cq = (0.5 - self.beta) * dt * dt;
+        let cv = (1.0 - self.gamma) * dt;
+        let predict = |qp: &mut [f64; 2], vp: &mut [f64; 2], ap: &[f64; 2], vop: &mut [f64; 2]| {
+            let (qi, vi, ai) = (P2(*qp), P2(*vp), P2(*ap));
+            *vop = vi.0;
+            let qt = qi + (vi * dt + ai * cq);
+            let vt = vi + ai * cv;
+            *qp = qt.0;
+            *vp = vt.0;
+            (qt, vt)
+        };
+        // forward sweep: predictor one node ahead, residual, L z = r (z stored in a). Each
+        // pair travels with its lane swap (see `M2`).
+        let sw = |x: P2| (x, x.swap());
+        let zero = (P2::ZERO, P2::ZERO);
+        let (mut qm, mut vm) = (zero, zero);
+        let (qt, vt) = predict(&mut q[0], &mut v[0], &a[0], &mut vo[0]);
+        let (mut q0, mut v0) = (sw(qt), sw(vt));
+        let mut zm = zero;
+        let mut hz = P2::ZERO;
+        for p in 0..n {
+            let (q1, v1) = if p + 1 < n {
+                let (qt, vt) = predict(&mut q[p + 1], &mut v[p + 1], &a[p + 1], &mut vo[p + 1]);
+                (sw(qt), sw(vt))
+            } else {
+                (zero, zero)
+            };
+            let (o, next) = (&nodes[p], &nodes[p + 1]);
+            let kq = (o.k_diag.apply(q0.0, q0.1) + o.k_prev.apply(qm.0, qm.1))
+                + next.k_prev.apply_t(q1.0);
+            let cv = (o.c_diag.apply(v0.0, v0.1) + o.c_prev.apply(vm.0, vm.1))
+                + next.c_prev.apply_t(v1.0);
+            let z = -(kq + cv) - o.e.apply(zm.0, zm.1);
+            a[p] = z.0;
+            if SLIP {
+                hz = hz + o.h * z;
+            }
+            (qm, vm, q0, v0, zm) = (q0, v0, q1, v1, sw(z));
+        }
+        let x_theta = if SLIP {
+            (r_theta - hz.sum()) / mat.schur
+        } else {
+            0.0
+        };
+        // backward sweep: D^-1, L^T x = y, corrector, damping power and M_JB a'
+        let cq = self.beta * dt * dt;
+        let cv = self.gamma * dt;
+        let (mut xn, mut vbn) = (P2::ZERO, P2::ZERO);
+        let (mut power, mut mja) = (P2::ZERO, P2::ZERO);
+        for p in (0..n).rev() {
+            let (o, next) = (&nodes[p], &nodes[p + 1]);
+            let mut y = o.dinv.mul(P2(a[p]));
+            if SLIP {
+                y = y - o.h * P2::splat(x_theta);
+            }
+            let x = y - next.e.apply_t(xn);
+            a[p] = x.0;
+            let qn = P2(q[p]) + x * cq;
+            let vn = P2(v[p]) + x * cv;
+            q[p] = qn.0;
+            v[p] = vn.0;
+            let vb = (P2(vo[p]) + vn) * 0.5;
+            let cvb = o.c_diag.mul(vb) + next.c_prev.apply_t(vbn) * 2.0;
+            power = power + vb * cvb;
+            mja = mja + o.m_jb * x;
+            (xn, vbn) = (x, vb);
+        }
+        (
+            x_theta,
+            StepSums {
+                damping_power: power.sum(),
+                m_jb_a: mja.sum(),
+            },
+        )
     }
 }
 

@@ -14,12 +14,12 @@
 //! motor work is therefore constant to round-off; other constants add their algorithmic
 //! dissipation to the residual.
 
-use crate::band::{ArrowSolver, BandCholesky, dot};
+use crate::band::{ArrowSolver, dot};
 use crate::beam::BeamModel;
 use crate::friction::{Friction, Transition, TransitionKind};
 use crate::impact::{Impact, modal_impact};
 use crate::modes::{Hub, Modes, modes};
-use crate::newmark::{Newmark, split_interval};
+use crate::newmark::{Newmark, StepMatrix, split_interval};
 use crate::params::{ParamError, Params};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -88,6 +88,42 @@ pub struct State {
     pub transitions: Vec<Transition>,
     /// Internal Newmark steps taken.
     pub steps: u64,
+    /// The `impact_trigger` input as last seen (an impact fires on its rising edge).
+    pub impact_trigger: bool,
+    /// Mechanical energy added by triggered impacts since t = 0 (J).
+    pub impact_energy: f64,
+    /// Every triggered impact so far.
+    pub impacts: Vec<ImpactRecord>,
+}
+
+/// One impact triggered during a run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ImpactRecord {
+    /// Simulation time (s).
+    pub time: f64,
+    /// Sphere velocity (m/s).
+    pub sphere_velocity: f64,
+    /// Approach velocity of the sphere relative to the tip (m/s).
+    pub relative_velocity: f64,
+    /// Coefficient of restitution (1).
+    pub restitution: f64,
+    /// Impulse (N s).
+    pub impulse: f64,
+    /// Mechanical energy the impact added (J); differs from the modal energy of the increment
+    /// by the cross terms with the motion already present.
+    pub energy: f64,
+}
+
+/// The inputs held over one `advance` interval.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Hub motor torque tau_m (N m).
+    pub hub_torque: f64,
+    /// Impact trigger: a sphere strikes the tip at the start of the interval in which this
+    /// becomes true (rising edge).
+    pub impact_trigger: bool,
+    /// Velocity of the sphere for a triggered impact, transverse, signed (m/s).
+    pub impact_sphere_velocity: f64,
 }
 
 /// Outputs, readable at any time (names as the FMU variables).
@@ -122,6 +158,10 @@ pub struct Outputs {
     pub dissipated_energy: f64,
     /// Work of the hub torque, accumulated (J).
     pub motor_work: f64,
+    /// Mechanical energy added by triggered impacts, accumulated (J).
+    pub impact_energy: f64,
+    /// Number of triggered impacts so far.
+    pub impacts: u64,
 }
 
 /// Constants derived from the parameters at construction.
@@ -149,8 +189,9 @@ pub struct Derived {
 #[derive(Clone, Debug)]
 struct StepFactor {
     dt: f64,
-    /// Slipping: [[M_JJ + gamma dt Fv, M_JB], [M_JB^T, S_BB]]; its block factor serves stuck.
-    arrow: ArrowSolver,
+    /// Stuck: S_BB; slipping: [[M_JJ + gamma dt Fv, M_JB], [M_JB^T, S_BB]] (see
+    /// [`StepMatrix`]).
+    mat: StepMatrix,
 }
 
 /// How many step sizes keep their factors (the internal step, a master's last partial step,
@@ -177,6 +218,8 @@ pub struct Simulator {
     r: Vec<f64>,
     t1: Vec<f64>,
     v_old: Vec<f64>,
+    /// The state at the start of the current `advance`, restored on error (kept allocated).
+    backup: State,
 }
 
 impl Simulator {
@@ -223,6 +266,9 @@ impl Simulator {
             motor_work: 0.0,
             transitions: Vec::new(),
             steps: 0,
+            impact_trigger: false,
+            impact_energy: 0.0,
+            impacts: Vec::new(),
         };
         let mut sim = Self {
             friction: Friction::new(&params),
@@ -237,6 +283,7 @@ impl Simulator {
             derived,
             mass,
             factors: Vec::new(),
+            backup: state.clone(),
             state,
             initial_energy: 0.0,
             r: vec![0.0; nb],
@@ -315,6 +362,7 @@ impl Simulator {
             s.coulomb,
             s.dissipated,
             s.motor_work,
+            s.impact_energy,
         ]
         .iter()
         .chain(&s.q)
@@ -348,6 +396,27 @@ impl Simulator {
     /// Advances by `h` > 0 seconds with the hub torque `hub_torque` (N m) held over the
     /// interval, landing exactly on `time + h`. On error the state is unchanged.
     pub fn advance(&mut self, h: f64, hub_torque: f64) -> Result<(), SimError> {
+        self.advance_inputs(
+            h,
+            &Inputs {
+                hub_torque,
+                impact_trigger: false,
+                impact_sphere_velocity: 0.0,
+            },
+        )
+    }
+
+    /// Advances by `h` > 0 seconds with all inputs held over the interval. A rising edge of
+    /// `impact_trigger` strikes the tip at the start of the interval (see
+    /// [`Simulator::strike`]). On error the state is unchanged.
+    pub fn advance_inputs(&mut self, h: f64, inputs: &Inputs) -> Result<(), SimError> {
+        let hub_torque = inputs.hub_torque;
+        if !inputs.impact_sphere_velocity.is_finite() {
+            return Err(SimError::Argument(format!(
+                "impact_sphere_velocity = {} must be finite",
+                inputs.impact_sphere_velocity
+            )));
+        }
         if !h.is_finite() || h <= 0.0 {
             return Err(SimError::Argument(format!(
                 "step h = {h} must be finite and > 0"
@@ -358,8 +427,12 @@ impl Simulator {
                 "hub_torque = {hub_torque} must be finite"
             )));
         }
-        let backup = self.state.clone();
+        copy_state(&mut self.backup, &self.state);
         let t_end = self.state.time + h;
+        if inputs.impact_trigger && !self.state.impact_trigger {
+            self.strike(inputs.impact_sphere_velocity);
+        }
+        self.state.impact_trigger = inputs.impact_trigger;
         if hub_torque.to_bits() != self.state.hub_torque.to_bits() {
             self.state.hub_torque = hub_torque;
             self.consistent_acceleration();
@@ -370,12 +443,12 @@ impl Simulator {
         for i in 0..n {
             let step = if i + 1 == n { last } else { dt };
             if let Err(e) = self.step(step) {
-                self.state = backup;
+                std::mem::swap(&mut self.state, &mut self.backup);
                 return Err(e);
             }
         }
         if !self.state.theta.is_finite() || !self.state.q.iter().all(|x| x.is_finite()) {
-            self.state = backup;
+            std::mem::swap(&mut self.state, &mut self.backup);
             return Err(SimError::Numerical("state became non-finite".into()));
         }
         self.state.time = t_end;
@@ -408,7 +481,53 @@ impl Simulator {
             mechanical_energy: self.mechanical_energy(),
             dissipated_energy: s.dissipated,
             motor_work: s.motor_work,
+            impact_energy: s.impact_energy,
+            impacts: s.impacts.len() as u64,
         }
+    }
+
+    /// A sphere of velocity `v_sphere` (m/s) strikes the tip now, with the modal impulse model
+    /// of the initial impact (spec §5) applied to the current state:
+    /// - the approach velocity is relative to the tip, v_rel = v_sphere - (L theta' + w'(L));
+    ///   the sphere comes from the side opposite to its velocity, so it makes contact only if
+    ///   v_rel has the sign of v_sphere (v_sphere = 0 never strikes);
+    /// - the contact time, the pulse and e (energy balance or `restitution_override`) follow
+    ///   from |v_rel|, and the beam receives the clamped-mode response to the pulse as an
+    ///   increment of q_B and q_B'; the hub is taken as held during the ~0.2 ms contact, so
+    ///   theta and theta' do not jump (a slipping hub keeps its speed);
+    /// - the pulse duration is not simulated: the increment is applied at the current time.
+    ///
+    /// The mechanical-energy change is booked in `impact_energy`. Returns the record, or None
+    /// when the sphere does not reach the tip.
+    pub fn strike(&mut self, v_sphere: f64) -> Option<ImpactRecord> {
+        let s = &self.state;
+        let u_tip = self.params.L * s.theta_dot + s.v[self.model.tip()];
+        let v_rel = v_sphere - u_tip;
+        if v_sphere == 0.0 || v_rel * v_sphere.signum() <= 0.0 {
+            return None;
+        }
+        let zeta = impact_zetas(&self.params);
+        let inc = modal_impact(&self.model, &self.clamped, &zeta, &self.params, v_rel);
+        let before = self.mechanical_energy();
+        let s = &mut self.state;
+        for i in 0..s.q.len() {
+            s.q[i] += inc.q_b[i];
+            s.v[i] += inc.v_b[i];
+        }
+        self.consistent_acceleration();
+        let energy = self.mechanical_energy() - before;
+        let rec = ImpactRecord {
+            time: self.state.time,
+            sphere_velocity: v_sphere,
+            relative_velocity: v_rel,
+            restitution: inc.restitution,
+            impulse: inc.impulse,
+            energy,
+        };
+        self.state.impact_energy += energy;
+        self.state.impacts.push(rec);
+        self.check_break_away();
+        Some(rec)
     }
 
     /// Kinetic + strain energy: 1/2 v^T M v + 1/2 q^T K q over the full DOFs (J).
@@ -429,16 +548,12 @@ impl Simulator {
         {
             return Ok(i);
         }
-        let m = &self.model;
-        let s_bb = self.newmark.effective(&m.m_bb, &m.k_bb, m.b1, m.b2, dt);
-        let block: BandCholesky = s_bb.cholesky().map_err(SimError::Numerical)?;
-        let arrow = ArrowSolver::new(m.m_jj + self.newmark.gamma * dt * m.fv, &m.m_jb, block)
-            .map_err(SimError::Numerical)?;
+        let mat = StepMatrix::new(&self.newmark, &self.model, dt).map_err(SimError::Numerical)?;
         if self.factors.len() == FACTOR_CACHE {
             // keep the internal step's factor (slot 0) and replace the oldest of the others
             self.factors.remove(1);
         }
-        self.factors.push(StepFactor { dt, arrow });
+        self.factors.push(StepFactor { dt, mat });
         Ok(self.factors.len() - 1)
     }
 
@@ -474,6 +589,11 @@ impl Simulator {
             return;
         }
         let tau_drive = self.state.hub_torque - dot(&self.model.m_jb, &self.state.a);
+        self.break_away_at(tau_drive);
+    }
+
+    /// Stick -> slip on a given tau_drive (N m) while stuck; switches configuration.
+    fn break_away_at(&mut self, tau_drive: f64) {
         if let Some(dir) = self.friction.breaks_away(tau_drive) {
             let s = &mut self.state;
             s.stuck = false;
@@ -498,6 +618,11 @@ impl Simulator {
     fn check_stick(&mut self) {
         let s = &self.state;
         if s.stuck {
+            return;
+        }
+        // `sticks` needs both |theta'| < omega_stick and KE < KE_stick: skip the O(N) kinetic
+        // energy while the hub is fast (the same decision, without the quadratic form)
+        if s.theta_dot.abs() >= self.friction.w_stick {
             return;
         }
         let beam_ke = 0.5 * self.model.m_bb.quad(&s.v);
@@ -532,36 +657,37 @@ impl Simulator {
     }
 
     /// One Newmark step of length dt in the current configuration, then the transition checks.
+    /// The beam block runs in two fused sweeps ([`Newmark::fused_step`]); no allocation.
     fn step(&mut self, dt: f64) -> Result<(), SimError> {
         let fi = self.factor(dt)?;
         let nm = self.newmark;
         let model = &self.model;
-        let f = &self.factors[fi].arrow;
+        let mat = &self.factors[fi].mat;
         let s = &mut self.state;
-        self.v_old.copy_from_slice(&s.v);
         let w_old = s.theta_dot;
-        nm.predict(dt, &mut s.q, &mut s.v, &s.a);
-        Self::elastic_residual(model, &s.q, &s.v, &mut self.r, &mut self.t1);
         let coulomb_old = s.coulomb;
-        if s.stuck {
-            f.block.solve_in_place(&mut self.r);
+        let hub = if s.stuck {
+            None
         } else {
             nm.predict1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
             // Coulomb sign from the speed at the start of the step (explicit in the sign)
             s.coulomb = self.friction.coulomb(w_old, s.slip_dir);
-            let r_theta = s.hub_torque + s.coulomb - model.fv * s.theta_dot;
-            s.theta_ddot = f.solve_in_place(r_theta, &mut self.r);
-            nm.correct1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
-        }
-        s.a.copy_from_slice(&self.r);
-        nm.correct(dt, &mut s.q, &mut s.v, &s.a);
-        // energy bookkeeping with step averages
-        for (vo, vn) in self.v_old.iter_mut().zip(&s.v) {
-            *vo = 0.5 * (*vo + vn);
-        }
-        let vbar = &self.v_old;
-        let mut diss = model.b1 * model.m_bb.quad(vbar) + model.b2 * model.k_bb.quad(vbar);
+            Some(s.hub_torque + s.coulomb - model.fv * s.theta_dot)
+        };
+        let (x_theta, sums) = nm.fused_step(
+            dt,
+            mat,
+            hub,
+            &mut s.q,
+            &mut s.v,
+            &mut s.a,
+            &mut self.v_old,
+        );
+        // energy bookkeeping with step averages: vbar^T C vbar from the backward sweep
+        let mut diss = sums.damping_power;
         if !s.stuck {
+            s.theta_ddot = x_theta;
+            nm.correct1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
             let wbar = 0.5 * (w_old + s.theta_dot);
             diss += model.fv * wbar * wbar - wbar * 0.5 * (coulomb_old + s.coulomb);
             s.motor_work += dt * wbar * s.hub_torque;
@@ -570,7 +696,8 @@ impl Simulator {
         s.time += dt;
         s.steps += 1;
         if s.stuck {
-            self.check_break_away();
+            let tau_drive = s.hub_torque - sums.m_jb_a;
+            self.break_away_at(tau_drive);
         } else {
             if s.theta_dot != 0.0 {
                 s.slip_dir = s.theta_dot.signum();
@@ -579,6 +706,49 @@ impl Simulator {
         }
         Ok(())
     }
+}
+
+/// `dst = src`, reusing `dst`'s allocations (no allocation once the transition log's capacity
+/// suffices). Destructures `State` so that a new field cannot be forgotten.
+fn copy_state(dst: &mut State, src: &State) {
+    let State {
+        time,
+        theta,
+        theta_dot,
+        theta_ddot,
+        q,
+        v,
+        a,
+        stuck,
+        slip_dir,
+        hub_torque,
+        coulomb,
+        dissipated,
+        motor_work,
+        transitions,
+        steps,
+        impact_trigger,
+        impact_energy,
+        impacts,
+    } = src;
+    dst.time = *time;
+    dst.theta = *theta;
+    dst.theta_dot = *theta_dot;
+    dst.theta_ddot = *theta_ddot;
+    dst.q.clone_from(q);
+    dst.v.clone_from(v);
+    dst.a.clone_from(a);
+    dst.stuck = *stuck;
+    dst.slip_dir = *slip_dir;
+    dst.hub_torque = *hub_torque;
+    dst.coulomb = *coulomb;
+    dst.dissipated = *dissipated;
+    dst.motor_work = *motor_work;
+    dst.transitions.clone_from(transitions);
+    dst.steps = *steps;
+    dst.impact_trigger = *impact_trigger;
+    dst.impact_energy = *impact_energy;
+    dst.impacts.clone_from(impacts);
 }
 
 /// Damping ratios of the modes used in the impact response: zeta1, zeta2, zeta3 from the

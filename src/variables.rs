@@ -6,7 +6,7 @@
 //! `model_description_is_current` fails when the checked-in XML is stale.
 
 use crate::params::{Kind, PARAMS, ParamInfo};
-use crate::simulator::{Derived, Outputs};
+use crate::simulator::{Derived, Inputs, Outputs};
 use std::sync::LazyLock;
 
 /// FMI base type.
@@ -60,8 +60,13 @@ pub enum Initial {
 pub enum Access {
     /// A [`crate::params::Params`] field.
     Param(&'static ParamInfo),
-    /// The hub motor torque input tau_m.
-    HubTorque,
+    /// An input: a field of [`Inputs`], read and written as f64 (Booleans as 0 and 1).
+    Input {
+        /// Reads the value.
+        get: fn(&Inputs) -> f64,
+        /// Writes the value.
+        put: fn(&mut Inputs, f64),
+    },
     /// A simulator output.
     Output(fn(&Outputs) -> f64),
     /// A derived constant.
@@ -223,6 +228,20 @@ const OUTPUTS: &[(&str, VarType, &str, &str, fn(&Outputs) -> f64)] = &[
         "Work of the hub torque input, accumulated",
         |o| o.motor_work,
     ),
+    (
+        "impact_energy",
+        VarType::Real,
+        "J",
+        "Mechanical energy added by impacts triggered during the run, accumulated",
+        |o| o.impact_energy,
+    ),
+    (
+        "impacts",
+        VarType::Integer,
+        "",
+        "Number of impacts triggered during the run",
+        |o| o.impacts as f64,
+    ),
 ];
 
 #[allow(clippy::type_complexity)]
@@ -301,7 +320,40 @@ fn build() -> Vec<Variable> {
         unit: "N.m",
         description: "Hub motor torque tau_m, held over each communication step",
         start: Some(0.0),
-        access: Access::HubTorque,
+        access: Access::Input {
+            get: |u| u.hub_torque,
+            put: |u, x| u.hub_torque = x,
+        },
+    });
+    v.push(Variable {
+        name: "impact_trigger",
+        vr: VR_HUB_TORQUE + 1,
+        ty: VarType::Boolean,
+        causality: Causality::Input,
+        variability: Variability::Discrete,
+        initial: None,
+        unit: "",
+        description: "A sphere strikes the tip at the start of the step in which this becomes true",
+        start: Some(0.0),
+        access: Access::Input {
+            get: |u| u.impact_trigger as u8 as f64,
+            put: |u, x| u.impact_trigger = x != 0.0,
+        },
+    });
+    v.push(Variable {
+        name: "impact_sphere_velocity",
+        vr: VR_HUB_TORQUE + 2,
+        ty: VarType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        unit: "m/s",
+        description: "Velocity of the sphere of a triggered impact, transverse, signed",
+        start: Some(-1.95),
+        access: Access::Input {
+            get: |u| u.impact_sphere_velocity,
+            put: |u, x| u.impact_sphere_velocity = x,
+        },
     });
     for (i, &(name, ty, unit, desc, get)) in OUTPUTS.iter().enumerate() {
         v.push(Variable {
@@ -370,6 +422,68 @@ pub fn format_value(v: &Variable, x: f64) -> String {
     }
 }
 
+/// Markdown tables of the parameters, the input, the outputs and the calculated parameters
+/// (for README.md; `flexarm tables` prints them and a test keeps the README current).
+pub fn markdown_tables() -> String {
+    let mut s = String::new();
+    let section = |s: &mut String, title: &str, c: Causality, with_default: bool| {
+        s.push_str(&format!("#### {title}\n\n"));
+        if with_default {
+            s.push_str(
+                "| name | unit | default | variability | description |\n|---|---|---|---|---|\n",
+            );
+        } else {
+            s.push_str("| name | unit | type | description |\n|---|---|---|---|\n");
+        }
+        for v in variables().iter().filter(|v| v.causality == c) {
+            let unit = if v.unit.is_empty() { "-" } else { v.unit };
+            let desc = v.description.replace('|', "\\|");
+            if with_default {
+                let var = match v.variability {
+                    Variability::Tunable => "tunable",
+                    _ => "fixed",
+                };
+                let start = v.start.map(format_number).unwrap_or_default();
+                s.push_str(&format!(
+                    "| `{}` | {unit} | {start} | {var} | {desc} |\n",
+                    v.name
+                ));
+            } else {
+                s.push_str(&format!(
+                    "| `{}` | {unit} | {:?} | {desc} |\n",
+                    v.name, v.ty
+                ));
+            }
+        }
+        s.push('\n');
+    };
+    section(&mut s, "Parameters", Causality::Parameter, true);
+    section(&mut s, "Inputs", Causality::Input, false);
+    section(
+        &mut s,
+        "Outputs (CSV columns after `time`, s)",
+        Causality::Output,
+        false,
+    );
+    section(
+        &mut s,
+        "Calculated parameters",
+        Causality::CalculatedParameter,
+        false,
+    );
+    s
+}
+
+/// A number as people write it: plain for moderate magnitudes, exponent form otherwise
+/// (shortest round-trip digits either way).
+pub fn format_number(x: f64) -> String {
+    if x != 0.0 && !(1e-3..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -382,7 +496,7 @@ mod tests {
         let vrs: HashSet<_> = t.iter().map(|v| v.vr).collect();
         assert_eq!(names.len(), t.len());
         assert_eq!(vrs.len(), t.len());
-        assert_eq!(outputs().count(), 14);
+        assert_eq!(outputs().count(), 16);
         assert_eq!(by_name("stuck").unwrap().ty, VarType::Boolean);
         assert_eq!(by_name("elements").unwrap().ty, VarType::Integer);
         assert_eq!(by_vr(VR_HUB_TORQUE).unwrap().name, "hub_torque");
@@ -415,60 +529,5 @@ mod tests {
                 );
             }
         }
-    }
-}
-
-/// Markdown tables of the parameters, the input, the outputs and the calculated parameters
-/// (for README.md; `flexarm tables` prints them and a test keeps the README current).
-pub fn markdown_tables() -> String {
-    let mut s = String::new();
-    let section = |s: &mut String, title: &str, c: Causality, with_default: bool| {
-        s.push_str(&format!("#### {title}\n\n"));
-        if with_default {
-            s.push_str("| name | unit | default | variability | description |\n|---|---|---|---|---|\n");
-        } else {
-            s.push_str("| name | unit | type | description |\n|---|---|---|---|\n");
-        }
-        for v in variables().iter().filter(|v| v.causality == c) {
-            let unit = if v.unit.is_empty() { "-" } else { v.unit };
-            let desc = v.description.replace('|', "\\|");
-            if with_default {
-                let var = match v.variability {
-                    Variability::Tunable => "tunable",
-                    _ => "fixed",
-                };
-                let start = v.start.map(format_number).unwrap_or_default();
-                s.push_str(&format!(
-                    "| `{}` | {unit} | {start} | {var} | {desc} |\n",
-                    v.name
-                ));
-            } else {
-                s.push_str(&format!(
-                    "| `{}` | {unit} | {:?} | {desc} |\n",
-                    v.name, v.ty
-                ));
-            }
-        }
-        s.push('\n');
-    };
-    section(&mut s, "Parameters", Causality::Parameter, true);
-    section(&mut s, "Input", Causality::Input, false);
-    section(&mut s, "Outputs (CSV columns after `time`, s)", Causality::Output, false);
-    section(
-        &mut s,
-        "Calculated parameters",
-        Causality::CalculatedParameter,
-        false,
-    );
-    s
-}
-
-/// A number as people write it: plain for moderate magnitudes, exponent form otherwise
-/// (shortest round-trip digits either way).
-pub fn format_number(x: f64) -> String {
-    if x != 0.0 && !(1e-3..1e6).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
     }
 }

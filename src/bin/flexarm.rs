@@ -126,7 +126,23 @@ enum Cmd {
         #[command(flatten)]
         p: ParamArgs,
     },
-    /// Print the variable tables (parameters, input, outputs) as Markdown.
+    /// Build the FMU: modelDescription.xml, binaries/linux64/FlexibleArm.so, documentation.
+    Package {
+        /// The .fmu to write.
+        #[arg(long, default_value = "fmu/FlexibleArm.fmu")]
+        out: PathBuf,
+        /// The cdylib to package (default: libflexarm.so next to this executable, i.e. the
+        /// one `cargo build --release` built with it).
+        #[arg(long)]
+        so: Option<PathBuf>,
+    },
+    /// Write modelDescription.xml generated from the variable table.
+    ModelDescription {
+        /// Output file.
+        #[arg(long, default_value = flexarm::model_description::CHECKED_IN_PATH)]
+        out: PathBuf,
+    },
+    /// Print the variable tables (parameters, inputs, outputs) as Markdown.
     Tables,
 }
 
@@ -509,6 +525,27 @@ fn cmd_showcase(out_dir: &Path, stop_time: f64, csv: bool, p: &ParamArgs) -> Res
     Ok(())
 }
 
+fn cmd_package(out: &Path, so: Option<&Path>) -> Result<(), String> {
+    let so = match so {
+        Some(p) => p.to_path_buf(),
+        None => std::env::current_exe()
+            .map_err(|e| format!("cannot locate the flexarm executable: {e}"))?
+            .with_file_name("libflexarm.so"),
+    };
+    if !so.is_file() {
+        return Err(format!(
+            "{} not found: build it with `cargo build --release` (or pass --so)",
+            so.display()
+        ));
+    }
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    flexarm::package::write_fmu(out, &so)?;
+    eprintln!("wrote {} (binary {})", out.display(), so.display());
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.cmd {
@@ -550,6 +587,8 @@ fn main() -> ExitCode {
             p,
             csv,
         } => cmd_showcase(out_dir, *stop_time, *csv, p),
+        Cmd::Package { out, so } => cmd_package(out, so.as_deref()),
+        Cmd::ModelDescription { out } => flexarm::model_description::write(out),
         Cmd::Tables => {
             print!("{}", variables::markdown_tables());
             Ok(())

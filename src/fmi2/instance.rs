@@ -1,0 +1,725 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine, value access through the
+//! variable table, the step, and FMU-state snapshots. Safe Rust only; the C entry points in
+//! [`super::functions`] check pointers and call these methods.
+//!
+//! The instance is physics-free: parameters live in a [`Params`], the dynamics in a
+//! [`Simulator`], and every value reference is resolved through [`crate::variables`].
+
+use super::logging::{Category, Failure, Logger, Status, error};
+use crate::friction::TransitionKind;
+use crate::params::{PARAMS, Params};
+use crate::simulator::{Inputs, Outputs, SimError, Simulator, State};
+use crate::variables::{Access, Causality, VarType, Variable, by_vr};
+use serde::{Deserialize, Serialize};
+
+/// The states of the FMI 2.0 Co-Simulation state machine (FMI 2.0 section 4.2.4).
+///
+/// `StepInProgress` and `StepCanceled` are never entered (fmi2DoStep is synchronous), nor is
+/// `Fatal` (instances share nothing, so no failure can corrupt another instance); they are
+/// listed so that the masks read like the standard's table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode,
+    /// Ready for fmi2DoStep.
+    StepComplete,
+    /// An asynchronous step is running (never).
+    StepInProgress,
+    /// A step failed; outputs can be read, the simulation can be terminated.
+    StepFailed,
+    /// An asynchronous step was cancelled (never).
+    StepCanceled,
+    /// After fmi2Terminate.
+    Terminated,
+    /// A call failed with fmi2Error in a way that leaves the simulation unusable.
+    Error,
+    /// Irreparable (never).
+    Fatal,
+}
+
+impl Mode {
+    /// The mode's bit in an allowed-state mask.
+    pub const fn bit(self) -> u32 {
+        1 << self as u32
+    }
+}
+
+/// The states in which each FMI function may be called (the table of FMI 2.0 section 4.2.4).
+pub mod mask {
+    use super::Mode;
+
+    const INST: u32 = Mode::Instantiated.bit();
+    const INIT: u32 = Mode::InitializationMode.bit();
+    const COMPLETE: u32 = Mode::StepComplete.bit();
+    const IN_PROGRESS: u32 = Mode::StepInProgress.bit();
+    const FAILED: u32 = Mode::StepFailed.bit();
+    const CANCELED: u32 = Mode::StepCanceled.bit();
+    const TERMINATED: u32 = Mode::Terminated.bit();
+    const ERROR: u32 = Mode::Error.bit();
+
+    /// fmi2FreeInstance, fmi2Reset and the FMU-state functions.
+    pub const FREE_INSTANCE: u32 = INST | INIT | COMPLETE | FAILED | CANCELED | TERMINATED | ERROR;
+    /// fmi2SetDebugLogging.
+    pub const SET_DEBUG_LOGGING: u32 = FREE_INSTANCE | IN_PROGRESS;
+    /// fmi2SetupExperiment.
+    pub const SETUP_EXPERIMENT: u32 = INST;
+    /// fmi2EnterInitializationMode.
+    pub const ENTER_INITIALIZATION_MODE: u32 = INST;
+    /// fmi2ExitInitializationMode.
+    pub const EXIT_INITIALIZATION_MODE: u32 = INIT;
+    /// fmi2Terminate.
+    pub const TERMINATE: u32 = COMPLETE | FAILED;
+    /// fmi2Reset.
+    pub const RESET: u32 = FREE_INSTANCE;
+    /// fmi2GetReal, fmi2GetInteger, fmi2GetBoolean, fmi2GetString.
+    pub const GET: u32 = INIT | COMPLETE | FAILED | CANCELED | TERMINATED | ERROR;
+    /// fmi2SetReal, fmi2SetInteger, fmi2SetBoolean, fmi2SetString.
+    pub const SET: u32 = INST | INIT | COMPLETE;
+    /// fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate and the serialization functions.
+    pub const FMU_STATE: u32 = FREE_INSTANCE;
+    /// fmi2GetDirectionalDerivative.
+    pub const GET_DIRECTIONAL_DERIVATIVE: u32 = GET;
+    /// fmi2SetRealInputDerivatives.
+    pub const SET_REAL_INPUT_DERIVATIVES: u32 = INST | INIT | COMPLETE;
+    /// fmi2GetRealOutputDerivatives.
+    pub const GET_REAL_OUTPUT_DERIVATIVES: u32 = COMPLETE | FAILED | CANCELED | TERMINATED | ERROR;
+    /// fmi2DoStep.
+    pub const DO_STEP: u32 = COMPLETE;
+    /// fmi2CancelStep.
+    pub const CANCEL_STEP: u32 = IN_PROGRESS;
+    /// fmi2GetStatus and its typed variants.
+    pub const GET_STATUS: u32 = COMPLETE | IN_PROGRESS | FAILED | TERMINATED;
+}
+
+/// What fmi2SetupExperiment set.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Experiment {
+    /// Relative tolerance, if defined (recorded only: the internal step is fixed).
+    pub tolerance: Option<f64>,
+    /// Start time: FMU time = start time + simulator time.
+    pub start_time: f64,
+    /// Stop time, if defined: fmi2DoStep refuses to step beyond it.
+    pub stop_time: Option<f64>,
+}
+
+/// Everything an instance is, as plain data: the content of an FMU state, deep-copied by
+/// fmi2GetFMUstate and written by fmi2SerializeFMUstate.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    /// The state-machine state.
+    pub mode: Mode,
+    /// Current parameter values.
+    pub params: Params,
+    /// The inputs (hub_torque, impact_trigger, impact_sphere_velocity).
+    pub inputs: Inputs,
+    /// fmi2SetupExperiment's values.
+    pub experiment: Experiment,
+    /// FMU time (s).
+    pub time: f64,
+    /// The simulator's state, from fmi2ExitInitializationMode on; before that the state is
+    /// the impact's initial state, fully determined by `params`.
+    pub sim_state: Option<State>,
+}
+
+impl Snapshot {
+    /// The instance right after fmi2Instantiate: default parameters, zero torque, time 0.
+    pub fn initial() -> Self {
+        Self {
+            mode: Mode::Instantiated,
+            params: Params::default(),
+            inputs: initial_inputs(),
+            experiment: Experiment {
+                tolerance: None,
+                start_time: 0.0,
+                stop_time: None,
+            },
+            time: 0.0,
+            sim_state: None,
+        }
+    }
+
+    /// Whether the fields fit together (a simulator state exactly when simulating).
+    pub fn check(&self) -> Result<(), String> {
+        let simulating = matches!(
+            self.mode,
+            Mode::StepComplete | Mode::StepFailed | Mode::Terminated | Mode::Error
+        );
+        let before = matches!(self.mode, Mode::Instantiated | Mode::InitializationMode);
+        if !(simulating || before) {
+            return Err(format!("an FMU state cannot be in mode {:?}", self.mode));
+        }
+        if simulating != self.sim_state.is_some() {
+            return Err(format!(
+                "an FMU state in mode {:?} must {}hold a simulator state",
+                self.mode,
+                if simulating { "" } else { "not " }
+            ));
+        }
+        let e = &self.experiment;
+        let u = &self.inputs;
+        let finite = [
+            u.hub_torque,
+            u.impact_sphere_velocity,
+            self.time,
+            e.start_time,
+        ]
+        .into_iter()
+        .chain(e.tolerance)
+        .chain(e.stop_time)
+        .all(f64::is_finite);
+        if !finite {
+            return Err("an FMU state holds non-finite values".into());
+        }
+        Ok(())
+    }
+}
+
+/// The inputs at their start values from the variable table.
+fn initial_inputs() -> Inputs {
+    let mut u = Inputs::default();
+    for v in crate::variables::variables() {
+        if let (Access::Input { put, .. }, Some(start)) = (v.access, v.start) {
+            put(&mut u, start);
+        }
+    }
+    u
+}
+
+/// Parameters equal bit for bit (a simulator built from one serves the other).
+fn same_params(a: &Params, b: &Params) -> bool {
+    PARAMS
+        .iter()
+        .all(|i| (i.get)(a).to_bits() == (i.get)(b).to_bits())
+}
+
+/// A simulator error as an fmi2Error message.
+fn sim_failure(e: SimError) -> Failure {
+    error(e.to_string())
+}
+
+/// Tolerance for matching a master's communication point with the FMU time.
+fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// One FMU instance.
+pub struct Instance {
+    /// The logger (master callback, instance name, categories).
+    pub log: Logger,
+    mode: Mode,
+    params: Params,
+    inputs: Inputs,
+    experiment: Experiment,
+    time: f64,
+    /// The simulator: the running one from fmi2ExitInitializationMode on; before that a cache
+    /// built on demand for reading outputs, dropped when a parameter changes.
+    sim: Option<Simulator>,
+}
+
+impl Instance {
+    /// A freshly instantiated instance.
+    pub fn new(log: Logger) -> Self {
+        let s = Snapshot::initial();
+        Self {
+            log,
+            mode: s.mode,
+            params: s.params,
+            inputs: s.inputs,
+            experiment: s.experiment,
+            time: s.time,
+            sim: None,
+        }
+    }
+
+    /// The state-machine state.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// FMU time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Marks the instance unusable after an internal failure (a panic): only reading,
+    /// fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance remain.
+    pub fn enter_error(&mut self) {
+        self.mode = Mode::Error;
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<Status, Failure> {
+        if !start_time.is_finite() {
+            return Err(error(format!("startTime = {start_time} must be finite")));
+        }
+        if let Some(tol) = tolerance
+            && !(tol.is_finite() && tol >= 0.0)
+        {
+            return Err(error(format!("tolerance = {tol} must be finite and >= 0")));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(error(format!(
+                "stopTime = {stop} must be finite and >= startTime = {start_time}"
+            )));
+        }
+        self.experiment = Experiment {
+            tolerance,
+            start_time,
+            stop_time,
+        };
+        self.time = start_time;
+        if let Some(tol) = tolerance {
+            self.log.trace(|| {
+                format!(
+                    "fmi2SetupExperiment: tolerance {tol} recorded; the internal Newmark step \
+                     (internal_step) is fixed"
+                )
+            });
+        }
+        Ok(Status::Ok)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Result<Status, Failure> {
+        self.mode = Mode::InitializationMode;
+        self.time = self.experiment.start_time;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2ExitInitializationMode: builds the simulator (checking the combined parameter
+    /// conditions) and logs the impact.
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
+        let sim = match self.sim.take() {
+            Some(sim) => sim,
+            None => Simulator::new(self.params.clone()).map_err(sim_failure)?,
+        };
+        self.time = self.experiment.start_time;
+        if self.log.enabled(Category::Events) {
+            let d = sim.derived();
+            let v0 = self.params.impact_velocity;
+            if v0 == 0.0 {
+                self.log.event(&format!(
+                    "t = {}: no impact (impact_velocity = 0)",
+                    self.time
+                ));
+            } else {
+                self.log.event(&format!(
+                    "t = {}: impact of the sphere at v0 = {v0} m/s: restitution e = {}, \
+                     impulse = {} N s, contact time = {} s, pulse duration = {} s",
+                    self.time, d.restitution, d.impulse, d.contact_time, d.pulse_duration
+                ));
+            }
+        }
+        self.log_events(&sim, (0, 0));
+        self.sim = Some(sim);
+        self.mode = Mode::StepComplete;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Result<Status, Failure> {
+        self.mode = Mode::Terminated;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2Reset: back to the state after fmi2Instantiate (logging settings are kept).
+    pub fn reset(&mut self) -> Result<Status, Failure> {
+        self.restore(&Snapshot::initial())
+    }
+
+    /// Logs the events of `sim` since `from` = (transitions, impacts) counts (category
+    /// logEvents): stick/slip transitions and impacts triggered during the run.
+    fn log_events(&self, sim: &Simulator, from: (usize, usize)) {
+        if !self.log.enabled(Category::Events) {
+            return;
+        }
+        let t0 = self.experiment.start_time;
+        let transitions = sim.transitions();
+        for tr in transitions.iter().skip(from.0) {
+            let what = match tr.kind {
+                TransitionKind::Stick => format!("hub speed {} rad/s", tr.value),
+                _ => format!("tau_drive {} N m", tr.value),
+            };
+            self.log.event(&format!(
+                "t = {}: {} ({what}); {} transitions so far",
+                t0 + tr.time,
+                tr.kind.as_str(),
+                transitions.len()
+            ));
+        }
+        for imp in sim.state().impacts.iter().skip(from.1) {
+            self.log.event(&format!(
+                "t = {}: impact of a sphere at {} m/s ({} m/s relative to the tip): \
+                 restitution e = {}, impulse = {} N s, energy added = {} J",
+                t0 + imp.time,
+                imp.sphere_velocity,
+                imp.relative_velocity,
+                imp.restitution,
+                imp.impulse,
+                imp.energy
+            ));
+        }
+    }
+
+    /// How many events `sim` has recorded: (transitions, impacts).
+    fn event_counts(sim: &Simulator) -> (usize, usize) {
+        (sim.transitions().len(), sim.state().impacts.len())
+    }
+
+    /// The row of value reference `vr`, which must be of type `ty`.
+    fn variable(vr: u32, ty: VarType) -> Result<&'static Variable, Failure> {
+        let v = by_vr(vr).ok_or_else(|| error(format!("unknown value reference {vr}")))?;
+        if v.ty != ty {
+            return Err(error(format!(
+                "value reference {vr} ({}) is a {:?} variable, not {ty:?}",
+                v.name, v.ty
+            )));
+        }
+        Ok(v)
+    }
+
+    /// The simulator for reading outputs and calculated parameters; in initialization mode
+    /// it is built from the current parameters on first use.
+    fn simulator(&mut self) -> Result<&Simulator, Failure> {
+        if self.sim.is_none() {
+            self.sim = Some(Simulator::new(self.params.clone()).map_err(sim_failure)?);
+        }
+        self.sim
+            .as_ref()
+            .ok_or_else(|| error("no simulator is available"))
+    }
+
+    /// fmi2GetReal/Integer/Boolean: reads each value reference of type `ty` as f64 and
+    /// hands it to `put(index, value)`. Stops at the first invalid value reference.
+    pub fn get(
+        &mut self,
+        vrs: &[u32],
+        ty: VarType,
+        mut put: impl FnMut(usize, f64),
+    ) -> Result<Status, Failure> {
+        let mut outputs: Option<Outputs> = None;
+        for (i, &vr) in vrs.iter().enumerate() {
+            let var = Self::variable(vr, ty)?;
+            let x = match var.access {
+                Access::Param(info) => (info.get)(&self.params),
+                Access::Input { get, .. } => get(&self.inputs),
+                Access::Output(get) => match outputs {
+                    Some(o) => get(&o),
+                    None => {
+                        let o = self.simulator()?.outputs();
+                        outputs = Some(o);
+                        get(&o)
+                    }
+                },
+                Access::Derived(get) => get(&self.simulator()?.derived()),
+            };
+            put(i, x);
+        }
+        Ok(Status::Ok)
+    }
+
+    /// fmi2SetReal/Integer/Boolean: sets each value reference of type `ty` to `value(index)`.
+    /// All or nothing: a rejected value leaves the instance unchanged.
+    ///
+    /// Parameters are accepted before fmi2ExitInitializationMode (each value checked against
+    /// its range; the combined conditions are checked at fmi2ExitInitializationMode), tunable
+    /// parameters also while stepping; the input hub_torque at any time.
+    pub fn set(
+        &mut self,
+        vrs: &[u32],
+        ty: VarType,
+        value: impl Fn(usize) -> f64,
+    ) -> Result<Status, Failure> {
+        let stepping = self.mode == Mode::StepComplete;
+        let mut params = self.params.clone();
+        let mut inputs = self.inputs;
+        let mut params_changed = false;
+        for (i, &vr) in vrs.iter().enumerate() {
+            let var = Self::variable(vr, ty)?;
+            let x = value(i);
+            match var.access {
+                Access::Param(info) => {
+                    if stepping && !info.tunable {
+                        return Err(error(format!(
+                            "parameter {} has variability \"fixed\": it cannot change after \
+                             fmi2ExitInitializationMode",
+                            info.name
+                        )));
+                    }
+                    params.set(info.name, x).map_err(|e| error(e.to_string()))?;
+                    params_changed = true;
+                }
+                Access::Input { put, .. } => {
+                    if !x.is_finite() {
+                        return Err(error(format!("input {} = {x} must be finite", var.name)));
+                    }
+                    put(&mut inputs, x);
+                }
+                Access::Output(_) | Access::Derived(_) => {
+                    let what = if var.causality == Causality::Output {
+                        "an output"
+                    } else {
+                        "a calculated parameter"
+                    };
+                    return Err(error(format!("{} is {what} and cannot be set", var.name)));
+                }
+            }
+        }
+        if params_changed {
+            if stepping {
+                params.validate().map_err(|e| error(e.to_string()))?;
+                let sim = self
+                    .sim
+                    .as_mut()
+                    .ok_or_else(|| error("no simulator is available"))?;
+                for info in PARAMS.iter().filter(|i| i.tunable) {
+                    let v = (info.get)(&params);
+                    if v.to_bits() != (info.get)(sim.params()).to_bits() {
+                        sim.set_tunable(info.name, v).map_err(sim_failure)?;
+                    }
+                }
+            } else {
+                self.sim = None;
+            }
+            self.params = params;
+        }
+        self.inputs = inputs;
+        Ok(Status::Ok)
+    }
+
+    /// Rejects any value reference: the FMU has no String variables.
+    pub fn no_strings(vrs: &[u32]) -> Result<Status, Failure> {
+        match vrs.first() {
+            None => Ok(Status::Ok),
+            Some(&vr) => Err(match by_vr(vr) {
+                Some(v) => error(format!(
+                    "value reference {vr} ({}) is a {:?} variable; the FMU has no String variables",
+                    v.name, v.ty
+                )),
+                None => error(format!(
+                    "unknown value reference {vr}; the FMU has no String variables"
+                )),
+            }),
+        }
+    }
+
+    /// fmi2DoStep: advances from `t` (which must match the FMU time up to round-off) by `h`
+    /// with the current hub_torque, landing exactly on `t + h`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, Failure> {
+        self.log.trace(|| {
+            format!("fmi2DoStep: currentCommunicationPoint = {t}, communicationStepSize = {h}")
+        });
+        if !t.is_finite() {
+            return Err(error(format!(
+                "currentCommunicationPoint = {t} must be finite"
+            )));
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(error(format!(
+                "communicationStepSize = {h} must be finite and > 0"
+            )));
+        }
+        let tol = time_tolerance(self.time);
+        if (t - self.time).abs() > tol {
+            return Err(error(format!(
+                "currentCommunicationPoint = {t} does not match the FMU time {} (tolerance {tol})",
+                self.time
+            )));
+        }
+        if let Some(stop) = self.experiment.stop_time
+            && t + h > stop + time_tolerance(stop)
+        {
+            return Err(error(format!(
+                "the step to {} goes beyond stopTime = {stop}",
+                t + h
+            )));
+        }
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| error("no simulator is available"))?;
+        let before = Self::event_counts(sim);
+        match sim.advance_inputs(h, &self.inputs) {
+            Ok(()) => {}
+            Err(e @ SimError::Argument(_)) => return Err(sim_failure(e)),
+            Err(e) => {
+                self.mode = Mode::Error;
+                return Err(sim_failure(e));
+            }
+        }
+        self.time = t + h;
+        if let Some(sim) = &self.sim {
+            self.log_events(sim, before);
+        }
+        Ok(Status::Ok)
+    }
+
+    /// The instance as plain data (fmi2GetFMUstate).
+    pub fn snapshot(&self) -> Snapshot {
+        let before = matches!(self.mode, Mode::Instantiated | Mode::InitializationMode);
+        Snapshot {
+            mode: self.mode,
+            params: self.params.clone(),
+            inputs: self.inputs,
+            experiment: self.experiment,
+            time: self.time,
+            sim_state: if before {
+                None
+            } else {
+                self.sim.as_ref().map(|s| s.state().clone())
+            },
+        }
+    }
+
+    /// Restores a snapshot (fmi2SetFMUstate, fmi2Reset). All or nothing. The simulator is
+    /// reused when its parameters equal the snapshot's bit for bit, rebuilt otherwise.
+    pub fn restore(&mut self, snap: &Snapshot) -> Result<Status, Failure> {
+        snap.check().map_err(error)?;
+        let sim = match &snap.sim_state {
+            None => None,
+            Some(state) => {
+                let reuse = self
+                    .sim
+                    .as_mut()
+                    .filter(|s| same_params(s.params(), &snap.params));
+                match reuse {
+                    Some(sim) => {
+                        sim.set_state(state.clone()).map_err(sim_failure)?;
+                        self.sim.take()
+                    }
+                    None => {
+                        let mut sim = Simulator::new(snap.params.clone()).map_err(sim_failure)?;
+                        sim.set_state(state.clone()).map_err(sim_failure)?;
+                        Some(sim)
+                    }
+                }
+            }
+        };
+        self.sim = sim;
+        self.mode = snap.mode;
+        self.params = snap.params.clone();
+        self.inputs = snap.inputs;
+        self.experiment = snap.experiment;
+        self.time = snap.time;
+        Ok(Status::Ok)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::{VR_HUB_TORQUE, VR_OUTPUTS, by_name};
+
+    fn quiet() -> Instance {
+        Instance::new(Logger::new(None, std::ptr::null_mut(), c"t".into(), false))
+    }
+
+    fn vr(name: &str) -> u32 {
+        by_name(name).unwrap().vr
+    }
+
+    fn started(inst: &mut Instance) {
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+    }
+
+    #[test]
+    fn masks_follow_the_standard() {
+        assert_ne!(mask::DO_STEP & Mode::StepComplete.bit(), 0);
+        assert_eq!(mask::DO_STEP & Mode::InitializationMode.bit(), 0);
+        assert_eq!(mask::GET & Mode::Instantiated.bit(), 0);
+        assert_ne!(mask::SET & Mode::Instantiated.bit(), 0);
+        assert_eq!(mask::CANCEL_STEP & mask::FREE_INSTANCE, 0);
+    }
+
+    #[test]
+    fn steps_like_the_library() {
+        let mut inst = quiet();
+        started(&mut inst);
+        let mut sim = Simulator::new(Params::default()).unwrap();
+        inst.set(&[VR_HUB_TORQUE], VarType::Real, |_| 0.03).unwrap();
+        inst.do_step(0.0, 0.01).unwrap();
+        sim.advance(0.01, 0.03).unwrap();
+        let mut got = 0.0;
+        inst.get(&[VR_OUTPUTS], VarType::Real, |_, x| got = x)
+            .unwrap();
+        assert_eq!(got.to_bits(), sim.outputs().hub_angle.to_bits());
+        assert_eq!(inst.time(), 0.01);
+        // a drifted communication point is accepted, a wrong one is not
+        assert!(inst.do_step(0.01 + 1e-15, 0.01).is_ok());
+        assert!(inst.do_step(0.5, 0.01).is_err());
+        assert!(inst.do_step(0.02, 0.0).is_err());
+        assert!(inst.do_step(0.02, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn parameters_follow_variability() {
+        let mut inst = quiet();
+        let l = vr("L");
+        assert!(inst.set(&[l], VarType::Real, |_| -1.0).is_err());
+        assert!(
+            inst.set(&[l, vr("E")], VarType::Real, |i| [0.5, f64::NAN][i])
+                .is_err()
+        );
+        assert_eq!(inst.params.L, 0.7652, "a rejected batch changes nothing");
+        assert!(
+            inst.set(&[vr("elements")], VarType::Real, |_| 8.0).is_err(),
+            "type"
+        );
+        inst.set(&[vr("elements")], VarType::Integer, |_| 8.0)
+            .unwrap();
+        inst.set(&[vr("impact_modes")], VarType::Integer, |_| 17.0)
+            .unwrap();
+        inst.enter_initialization_mode().unwrap();
+        let e = inst.exit_initialization_mode().unwrap_err();
+        assert!(e.message.contains("impact_modes"), "{}", e.message);
+        inst.set(&[vr("impact_modes")], VarType::Integer, |_| 3.0)
+            .unwrap();
+        inst.exit_initialization_mode().unwrap();
+        assert!(inst.set(&[l], VarType::Real, |_| 0.5).is_err(), "fixed");
+        inst.set(&[vr("viscous_friction")], VarType::Real, |_| 0.1)
+            .unwrap_err();
+        inst.set(&[vr("static_friction_pos")], VarType::Real, |_| 0.01)
+            .unwrap();
+        assert_eq!(
+            inst.sim.as_ref().unwrap().params().static_friction_pos,
+            0.01
+        );
+        assert!(inst.set(&[VR_OUTPUTS], VarType::Real, |_| 0.0).is_err());
+        assert!(inst.set(&[9999], VarType::Real, |_| 0.0).is_err());
+    }
+
+    #[test]
+    fn snapshots_restore_and_reset() {
+        let mut inst = quiet();
+        started(&mut inst);
+        inst.do_step(0.0, 0.05).unwrap();
+        let snap = inst.snapshot();
+        inst.do_step(0.05, 0.05).unwrap();
+        let after = inst.snapshot();
+        inst.restore(&snap).unwrap();
+        inst.do_step(0.05, 0.05).unwrap();
+        assert_eq!(inst.snapshot(), after);
+        inst.reset().unwrap();
+        assert_eq!(inst.mode(), Mode::Instantiated);
+        assert_eq!(inst.snapshot(), Snapshot::initial());
+        let mut bad = after.clone();
+        bad.sim_state = None;
+        assert!(inst.restore(&bad).is_err());
+        assert_eq!(
+            inst.snapshot(),
+            Snapshot::initial(),
+            "a rejected restore changes nothing"
+        );
+    }
+}

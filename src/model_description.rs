@@ -1,0 +1,368 @@
+//! modelDescription.xml, generated from the one variable table ([`crate::variables`]).
+//!
+//! A small hand-written emitter: it writes exactly the FMI 2.0 elements the FMU needs, in the
+//! order the FMI 2.0 XSD prescribes (CoSimulation, UnitDefinitions, LogCategories,
+//! DefaultExperiment, ModelVariables, ModelStructure). The GUID is derived from the XML
+//! itself (a 128-bit FNV-1a hash of the document written with a placeholder GUID), so any
+//! change to the table changes the GUID, and the binary, which computes the same XML,
+//! checks it in `fmi2Instantiate`.
+//!
+//! The checked-in copy `modelDescription/modelDescription.xml` must equal [`xml`]; the test
+//! `tests/model_description.rs` fails when it is stale.
+
+use crate::fmi2::logging::Category;
+use crate::fmi2::serialize::fnv1a64;
+use crate::variables::{Causality, Initial, VarType, Variability, Variable, variables};
+use std::fmt::Write as _;
+use std::path::Path;
+use std::sync::LazyLock;
+
+/// The FMU's model identifier: the shared library's base name and the CoSimulation element's
+/// `modelIdentifier`.
+pub const MODEL_IDENTIFIER: &str = "FlexibleArm";
+
+/// Where the checked-in copy lives, relative to the repository root.
+pub const CHECKED_IN_PATH: &str = "modelDescription/modelDescription.xml";
+
+/// Default experiment (start, stop, step) of the paper's case: 4 s after the impact.
+pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 4.0, 1e-3);
+
+/// Placeholder written instead of the GUID when the GUID itself is computed.
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// SI base-unit exponents (kg, m, s, rad) of every unit the table uses. "1" is the
+/// dimensionless unit.
+const UNITS: &[(&str, [i32; 4])] = &[
+    ("1", [0, 0, 0, 0]),
+    ("1/m", [0, -1, 0, 0]),
+    ("1/s", [0, 0, -1, 0]),
+    ("J", [1, 2, -2, 0]),
+    ("N.m", [1, 2, -2, 0]),
+    ("N.m.s/rad", [1, 2, -1, -1]),
+    ("N.s", [1, 1, -1, 0]),
+    ("Pa", [1, -1, -2, 0]),
+    ("kg", [1, 0, 0, 0]),
+    ("kg.m2", [1, 2, 0, 0]),
+    ("m", [0, 1, 0, 0]),
+    ("m/s", [0, 1, -1, 0]),
+    ("m2", [0, 2, 0, 0]),
+    ("m2/N", [-1, 1, 2, 0]),
+    ("m4", [0, 4, 0, 0]),
+    ("rad", [0, 0, 0, 1]),
+    ("rad/s", [0, 0, -1, 1]),
+    ("s", [0, 0, 1, 0]),
+];
+
+/// The base-unit exponents of `unit`, if the emitter knows it.
+pub fn unit_exponents(unit: &str) -> Option<[i32; 4]> {
+    UNITS.iter().find(|(u, _)| *u == unit).map(|(_, e)| *e)
+}
+
+static XML: LazyLock<(String, String)> = LazyLock::new(|| {
+    let draft = emit(GUID_PLACEHOLDER);
+    let guid = guid_of(&draft);
+    (emit(&guid), guid)
+});
+
+/// The complete modelDescription.xml.
+pub fn xml() -> &'static str {
+    &XML.0
+}
+
+/// The GUID written into [`xml`] and checked by `fmi2Instantiate`.
+pub fn guid() -> &'static str {
+    &XML.1
+}
+
+/// Writes [`xml`] to `path`, creating its directory.
+pub fn write(path: &Path) -> Result<(), String> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    std::fs::write(path, xml()).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// A GUID in the usual `{8-4-4-4-12}` form from two FNV-1a-64 hashes of `text`.
+fn guid_of(text: &str) -> String {
+    let a = fnv1a64(text.as_bytes(), 0);
+    let b = fnv1a64(text.as_bytes(), 0x9e37_79b9_7f4a_7c15);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+/// Escapes the five XML special characters for attribute values and text.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A number as xs:double text that reads back to the same f64: plain decimals for moderate
+/// magnitudes, exponent form otherwise.
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || (1e-4..1e15).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Calculated => "calculated",
+    }
+}
+
+/// The 1-based indices (ModelVariables order) of the outputs.
+pub fn output_indices() -> Vec<usize> {
+    indices(|v| v.causality == Causality::Output)
+}
+
+/// The 1-based indices of the InitialUnknowns: outputs with initial = calculated and the
+/// calculated parameters, in index order.
+pub fn initial_unknown_indices() -> Vec<usize> {
+    indices(|v| {
+        (v.causality == Causality::Output && v.initial == Some(Initial::Calculated))
+            || v.causality == Causality::CalculatedParameter
+    })
+}
+
+fn indices(keep: impl Fn(&Variable) -> bool) -> Vec<usize> {
+    variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| keep(v))
+        .map(|(i, _)| i + 1)
+        .collect()
+}
+
+/// The type element of one variable, e.g. `<Real unit="m" start="0.7652"/>`.
+fn type_element(v: &Variable) -> String {
+    let mut attrs = String::new();
+    if v.ty == VarType::Real && !v.unit.is_empty() {
+        let _ = write!(attrs, " unit=\"{}\"", escape(v.unit));
+    }
+    let fmt = |x: f64| match v.ty {
+        VarType::Real => number(x),
+        VarType::Integer => format!("{}", x as i64),
+        VarType::Boolean => (if x != 0.0 { "true" } else { "false" }).to_string(),
+    };
+    if let Some(s) = v.start {
+        let _ = write!(attrs, " start=\"{}\"", fmt(s));
+    }
+    if v.ty != VarType::Boolean {
+        if let Some(m) = v.min() {
+            let _ = write!(attrs, " min=\"{}\"", fmt(m));
+        }
+        if let Some(m) = v.max() {
+            let _ = write!(attrs, " max=\"{}\"", fmt(m));
+        }
+    }
+    let name = match v.ty {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+    };
+    format!("<{name}{attrs}/>")
+}
+
+/// The units the table uses, in first-use order.
+fn used_units() -> Vec<&'static str> {
+    let mut units: Vec<&'static str> = Vec::new();
+    for v in variables() {
+        if v.ty == VarType::Real && !v.unit.is_empty() && !units.contains(&v.unit) {
+            units.push(v.unit);
+        }
+    }
+    units
+}
+
+fn emit(guid: &str) -> String {
+    let mut x = String::new();
+    let version = env!("CARGO_PKG_VERSION");
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    x.push_str("<!-- Generated from the variable table (src/variables.rs, src/params.rs): do not edit. -->\n");
+    let _ = write!(
+        x,
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_IDENTIFIER}\"\n  \
+         guid=\"{guid}\"\n  description=\"{}\"\n  version=\"{version}\"\n  \
+         generationTool=\"flexarm {version}\"\n  variableNamingConvention=\"flat\"\n  \
+         numberOfEventIndicators=\"0\">\n",
+        escape(
+            "Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial \
+             conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
+        )
+    );
+    let _ = write!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    \
+         needsExecutionTool=\"false\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    \
+         canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    \
+         canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
+         canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    \
+         canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>\n"
+    );
+    x.push_str("  <UnitDefinitions>\n");
+    for unit in used_units() {
+        let exps = unit_exponents(unit).unwrap_or([0; 4]);
+        let base: String = ["kg", "m", "s", "rad"]
+            .iter()
+            .zip(exps)
+            .filter(|(_, e)| *e != 0)
+            .map(|(n, e)| format!(" {n}=\"{e}\""))
+            .collect();
+        if base.is_empty() {
+            let _ = writeln!(x, "    <Unit name=\"{}\"/>", escape(unit));
+        } else {
+            let _ = writeln!(
+                x,
+                "    <Unit name=\"{}\">\n      <BaseUnit{base}/>\n    </Unit>",
+                escape(unit)
+            );
+        }
+    }
+    x.push_str("  </UnitDefinitions>\n");
+    x.push_str("  <LogCategories>\n");
+    for c in Category::ALL {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{}\" description=\"{}\"/>",
+            escape(&c.name().to_string_lossy()),
+            escape(c.description())
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+    let (start, stop, step) = DEFAULT_EXPERIMENT;
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        number(start),
+        number(stop),
+        number(step)
+    );
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in variables().iter().enumerate() {
+        let _ = writeln!(x, "    <!-- {} -->", i + 1);
+        let _ = write!(
+            x,
+            "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" \
+             causality=\"{}\" variability=\"{}\"",
+            escape(v.name),
+            v.vr,
+            escape(v.description),
+            causality(v.causality),
+            variability(v.variability)
+        );
+        if let Some(init) = v.initial {
+            let _ = write!(x, " initial=\"{}\"", initial(init));
+        }
+        let _ = writeln!(x, ">\n      {}\n    </ScalarVariable>", type_element(v));
+    }
+    x.push_str("  </ModelVariables>\n");
+    x.push_str("  <ModelStructure>\n");
+    let unknowns = |x: &mut String, tag: &str, idx: Vec<usize>| {
+        if idx.is_empty() {
+            return;
+        }
+        let _ = writeln!(x, "    <{tag}>");
+        for i in idx {
+            let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
+        }
+        let _ = writeln!(x, "    </{tag}>");
+    };
+    unknowns(&mut x, "Outputs", output_indices());
+    unknowns(&mut x, "InitialUnknowns", initial_unknown_indices());
+    x.push_str("  </ModelStructure>\n");
+    x.push_str("</fmiModelDescription>\n");
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_unit_is_defined() {
+        for u in used_units() {
+            assert!(unit_exponents(u).is_some(), "unit '{u}' has no definition");
+        }
+    }
+
+    #[test]
+    fn escapes_and_numbers() {
+        assert_eq!(
+            escape("w''(0) <a> & \"b\""),
+            "w&apos;&apos;(0) &lt;a&gt; &amp; &quot;b&quot;"
+        );
+        for x in [
+            0.7652,
+            6.5e10,
+            35.5185e-12,
+            -0.037,
+            1e-4,
+            0.0,
+            2e-3,
+            1e15,
+            -1.95,
+        ] {
+            assert_eq!(number(x).parse::<f64>().unwrap(), x);
+        }
+        assert_eq!(number(0.7652), "0.7652");
+        assert_eq!(number(35.5185e-12), "3.55185e-11");
+    }
+
+    #[test]
+    fn guid_is_stable_and_in_the_xml() {
+        let g = guid();
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        assert!(xml().contains(&format!("guid=\"{g}\"")));
+        assert_eq!(guid_of(&emit(GUID_PLACEHOLDER)), g);
+        assert_ne!(guid_of("a"), guid_of("b"));
+    }
+
+    #[test]
+    fn structure_lists_outputs_and_initial_unknowns() {
+        let outs = output_indices();
+        assert_eq!(outs.len(), crate::variables::outputs().count());
+        let init = initial_unknown_indices();
+        assert!(init.windows(2).all(|w| w[0] < w[1]));
+        assert_eq!(init.len(), outs.len() + 8);
+        assert!(!xml().contains("start=\"\""));
+    }
+}

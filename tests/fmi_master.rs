@@ -1,0 +1,907 @@
+//! A co-simulation master through the C ABI: loads the cdylib `libflexarm.so` that this
+//! `cargo test` run built (in `target/<profile>/deps/` or `target/<profile>/`) with
+//! `libloading`, and checks the FMU against the library's own [`Simulator`], bit for bit.
+
+use flexarm::model_description::guid;
+use flexarm::variables::{VR_HUB_TORQUE, VarType, by_name, outputs};
+use flexarm::{Params, Simulator};
+use fmi_sys::fmi2::*;
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::path::PathBuf;
+use std::ptr;
+use std::sync::{Mutex, OnceLock};
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+/// Every function a Co-Simulation FMU must export.
+const FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+/// The cdylib of this build: next to the test executable (`deps/`) or one level up; the
+/// newest if both exist.
+fn library_path() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable path");
+    let deps = exe.parent().expect("test executable directory");
+    let candidates: Vec<PathBuf> = [Some(deps), deps.parent()]
+        .into_iter()
+        .flatten()
+        .map(|d| d.join("libflexarm.so"))
+        .filter(|p| p.exists())
+        .collect();
+    candidates
+        .into_iter()
+        .max_by_key(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok())
+        .unwrap_or_else(|| {
+            panic!(
+                "libflexarm.so not found next to {} or one level up; the crate must build a \
+                 cdylib (crate-type = [\"rlib\", \"cdylib\"])",
+                exe.display()
+            )
+        })
+}
+
+/// The loaded FMU binary, shared by all tests of this file.
+fn fmu() -> &'static Fmi2Binding {
+    static FMU: OnceLock<Fmi2Binding> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let path = library_path();
+        // SAFETY: loading our own cdylib; its initialisers have no preconditions.
+        let lib = unsafe { libloading::Library::new(&path) }
+            .unwrap_or_else(|e| panic!("cannot load {}: {e}", path.display()));
+        // SAFETY: the symbols have the FMI 2.0 signatures (checked in the crate at compile
+        // time against the same fmi-sys types).
+        unsafe { Fmi2Binding::from_library(lib) }.expect("binding")
+    })
+}
+
+/// One logged message.
+#[derive(Clone, Debug)]
+struct Logged {
+    status: fmi2Status,
+    category: String,
+    message: String,
+}
+
+type Sink = Mutex<Vec<Logged>>;
+
+/// The master's logger. The C type is variadic (`const char* message, ...`), which stable
+/// Rust cannot define. The FMU always calls `logger(env, name, status, category, "%s", msg)`,
+/// so this fixed-argument function reads the format as the 5th and the string as the 6th
+/// argument: on x86_64 System V (and AArch64 Linux) variadic pointer arguments travel in the
+/// same registers as fixed ones, so the two signatures are call-compatible there.
+unsafe extern "C" fn logger(
+    env: fmi2ComponentEnvironment,
+    _instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    message: fmi2String,
+) {
+    // SAFETY: env is the Sink this test passed; the strings are NUL-terminated.
+    unsafe {
+        assert_eq!(
+            CStr::from_ptr(format),
+            c"%s",
+            "the FMU must log with format \"%s\""
+        );
+        let sink = &*(env as *const Sink);
+        sink.lock().unwrap().push(Logged {
+            status,
+            category: CStr::from_ptr(category).to_string_lossy().into_owned(),
+            message: CStr::from_ptr(message).to_string_lossy().into_owned(),
+        });
+    }
+}
+
+type FixedLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    fmi2String,
+);
+
+fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
+    // SAFETY: see `logger`: the fixed six-argument function is call-compatible with the
+    // variadic type for the FMU's `"%s", msg` calls on the supported targets.
+    let variadic = unsafe {
+        std::mem::transmute::<
+            FixedLogger,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(logger)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(variadic),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: sink as *const Sink as *mut c_void,
+    }
+}
+
+/// One FMU instance with its own log.
+struct Inst {
+    c: fmi2Component,
+    log: Box<Sink>,
+}
+
+impl Drop for Inst {
+    fn drop(&mut self) {
+        // SAFETY: c came from fmi2Instantiate and is freed once.
+        unsafe { fmu().fmi2FreeInstance(self.c) };
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
+}
+
+/// Instantiates with the given name, type and GUID; NULL gives `Err(log)`.
+fn try_instantiate(
+    name: Option<&CStr>,
+    ty: fmi2Type,
+    guid: &str,
+    logging_on: bool,
+) -> Result<Inst, Vec<Logged>> {
+    let log: Box<Sink> = Box::new(Mutex::new(Vec::new()));
+    let cb = callbacks(&log);
+    let guid = CString::new(guid).unwrap();
+    // SAFETY: valid strings and callbacks that outlive the instance (the Box is kept).
+    let c = unsafe {
+        fmu().fmi2Instantiate(
+            name.map_or(ptr::null(), CStr::as_ptr),
+            ty,
+            guid.as_ptr(),
+            c"file:///nonexistent/resources".as_ptr(),
+            &cb,
+            fmi2False as fmi2Boolean,
+            fmi2Boolean::from(logging_on),
+        )
+    };
+    if c.is_null() {
+        Err(log.lock().unwrap().clone())
+    } else {
+        Ok(Inst { c, log })
+    }
+}
+
+fn instantiate(logging_on: bool) -> Inst {
+    try_instantiate(Some(c"arm"), fmi2Type_fmi2CoSimulation, guid(), logging_on)
+        .expect("instantiate")
+}
+
+impl Inst {
+    fn logs(&self) -> Vec<Logged> {
+        self.log.lock().unwrap().clone()
+    }
+
+    fn clear_log(&self) {
+        self.log.lock().unwrap().clear();
+    }
+
+    /// Whether a message containing `text` was logged (and forgets the log).
+    fn logged(&self, text: &str) -> bool {
+        let found = self.logs().iter().any(|l| l.message.contains(text));
+        self.clear_log();
+        found
+    }
+
+    fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
+        unsafe {
+            fmu().fmi2SetupExperiment(
+                self.c,
+                fmi2False as i32,
+                0.0,
+                start,
+                fmi2Boolean::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
+
+    fn enter_init(&self) -> fmi2Status {
+        unsafe { fmu().fmi2EnterInitializationMode(self.c) }
+    }
+
+    fn exit_init(&self) -> fmi2Status {
+        unsafe { fmu().fmi2ExitInitializationMode(self.c) }
+    }
+
+    fn start(&self, start: f64) {
+        assert_eq!(self.setup(start, None), OK);
+        assert_eq!(self.enter_init(), OK);
+        assert_eq!(self.exit_init(), OK, "{:?}", self.logs());
+    }
+
+    fn set_real(&self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        unsafe { fmu().fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+
+    fn set_int(&self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        unsafe { fmu().fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+
+    fn get_real(&self, vrs: &[u32]) -> Result<Vec<f64>, fmi2Status> {
+        let mut v = vec![f64::NAN; vrs.len()];
+        let s = unsafe { fmu().fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        if s == OK { Ok(v) } else { Err(s) }
+    }
+
+    fn get_int(&self, vrs: &[u32]) -> Result<Vec<i32>, fmi2Status> {
+        let mut v = vec![-1; vrs.len()];
+        let s = unsafe { fmu().fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        if s == OK { Ok(v) } else { Err(s) }
+    }
+
+    fn get_bool(&self, vrs: &[u32]) -> Result<Vec<i32>, fmi2Status> {
+        let mut v = vec![-1; vrs.len()];
+        let s = unsafe { fmu().fmi2GetBoolean(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        if s == OK { Ok(v) } else { Err(s) }
+    }
+
+    fn do_step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmu().fmi2DoStep(self.c, t, h, fmi2True as i32) }
+    }
+
+    /// Every output as f64 bits, in table order.
+    fn outputs(&self) -> Vec<u64> {
+        outputs()
+            .map(|v| match v.ty {
+                VarType::Real => self.get_real(&[v.vr]).unwrap()[0].to_bits(),
+                VarType::Integer => self.get_int(&[v.vr]).unwrap()[0] as u64,
+                VarType::Boolean => self.get_bool(&[v.vr]).unwrap()[0] as u64,
+            })
+            .collect()
+    }
+
+    fn get_state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        assert_eq!(unsafe { fmu().fmi2GetFMUstate(self.c, &mut s) }, OK);
+        assert!(!s.is_null());
+        s
+    }
+
+    fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
+        unsafe { fmu().fmi2SetFMUstate(self.c, s) }
+    }
+
+    fn free_state(&self, mut s: fmi2FMUstate) {
+        assert_eq!(unsafe { fmu().fmi2FreeFMUstate(self.c, &mut s) }, OK);
+        assert!(s.is_null());
+    }
+
+    fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut n = 0usize;
+        assert_eq!(
+            unsafe { fmu().fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            OK
+        );
+        let mut buf = vec![0u8; n];
+        let st =
+            unsafe { fmu().fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast::<c_char>(), n) };
+        assert_eq!(st, OK);
+        buf
+    }
+
+    fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        let st = unsafe {
+            fmu().fmi2DeSerializeFMUstate(
+                self.c,
+                bytes.as_ptr().cast::<c_char>(),
+                bytes.len(),
+                &mut s,
+            )
+        };
+        if st == OK { Ok(s) } else { Err(st) }
+    }
+}
+
+/// The library's outputs as f64 bits, in the same order as [`Inst::outputs`].
+fn library_outputs(sim: &Simulator) -> Vec<u64> {
+    let o = sim.outputs();
+    outputs()
+        .map(|v| {
+            let flexarm::variables::Access::Output(get) = v.access else {
+                unreachable!()
+            };
+            match v.ty {
+                VarType::Real => get(&o).to_bits(),
+                _ => get(&o) as u64,
+            }
+        })
+        .collect()
+}
+
+/// A schedule of (step size, hub torque) with varying steps, including partial internal
+/// steps and a master's drifted step.
+fn schedule() -> Vec<(f64, f64)> {
+    let mut s = Vec::new();
+    for i in 0..60 {
+        let h = [1e-3, 2.5e-3, 7e-4, 0.009999999999999787, 0.02][i % 5];
+        let tau = [0.0, 0.03, -0.08, 0.15, 0.0, -0.2][i % 6];
+        s.push((h, tau));
+    }
+    s
+}
+
+#[test]
+fn all_34_functions_are_exported() {
+    let path = library_path();
+    let lib = unsafe { libloading::Library::new(&path) }.unwrap();
+    for name in FUNCTIONS {
+        let sym = format!("{name}\0");
+        let f: Result<libloading::Symbol<unsafe extern "C" fn()>, _> =
+            unsafe { lib.get(sym.as_bytes()) };
+        assert!(f.is_ok(), "{name} is not exported by {}", path.display());
+    }
+    let v = unsafe { CStr::from_ptr(fmu().fmi2GetVersion()) };
+    assert_eq!(v, c"2.0");
+    let p = unsafe { CStr::from_ptr(fmu().fmi2GetTypesPlatform()) };
+    assert_eq!(p, c"default");
+}
+
+#[test]
+fn outputs_are_bit_identical_to_the_library() {
+    let inst = instantiate(true);
+    // parameters of every kind, set in the instantiated state and in initialization mode
+    assert_eq!(inst.set_real(&[vr("viscous_friction")], &[0.008]), OK);
+    assert_eq!(inst.set_int(&[vr("elements")], &[10]), OK);
+    // generous stick thresholds, so that the hub sticks and slips within the schedule
+    let stick = [vr("stick_kinetic_energy"), vr("stick_hub_speed")];
+    assert_eq!(inst.set_real(&stick, &[1.0, 0.5]), OK);
+    assert_eq!(inst.setup(0.5, Some(10.0)), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.set_real(&[vr("impact_velocity")], &[-1.6]), OK);
+    let p = Params {
+        viscous_friction: 0.008,
+        elements: 10,
+        impact_velocity: -1.6,
+        stick_kinetic_energy: 1.0,
+        stick_hub_speed: 0.5,
+        ..Params::default()
+    };
+    let mut sim = Simulator::new(p).unwrap();
+    // outputs and calculated parameters are readable in initialization mode already
+    assert_eq!(inst.outputs(), library_outputs(&sim));
+    let d = sim.derived();
+    let got = inst
+        .get_real(&[vr("restitution"), vr("omega1"), vr("contact_time")])
+        .unwrap();
+    assert_eq!(got, vec![d.restitution, d.omega1, d.contact_time]);
+    inst.clear_log();
+    assert_eq!(inst.exit_init(), OK);
+    assert!(
+        inst.logged("impact of the sphere at v0 = -1.6"),
+        "impact event"
+    );
+
+    let mut t = 0.5;
+    let mut transitions = 0;
+    for (h, tau) in schedule() {
+        assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[tau]), OK);
+        assert_eq!(inst.do_step(t, h), OK, "{:?}", inst.logs());
+        sim.advance(h, tau).unwrap();
+        t += h;
+        assert_eq!(inst.outputs(), library_outputs(&sim), "at t = {t}");
+        let events = inst
+            .logs()
+            .iter()
+            .filter(|l| l.category == "logEvents")
+            .count();
+        transitions += events;
+        inst.clear_log();
+    }
+    assert_eq!(
+        transitions,
+        sim.transitions().len(),
+        "one logEvents line per transition"
+    );
+    assert!(
+        transitions > 2,
+        "the schedule should make the hub stick and slip: {:?}",
+        sim.transitions()
+    );
+    let mut last = 0.0;
+    let s = unsafe {
+        fmu().fmi2GetRealStatus(inst.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last)
+    };
+    assert_eq!((s, last), (OK, t));
+    assert_eq!(inst.get_real(&[VR_HUB_TORQUE]).unwrap(), vec![-0.2]);
+}
+
+#[test]
+fn fmu_state_and_serialization_continue_bit_identically() {
+    let inst = instantiate(false);
+    inst.start(0.0);
+    let sched = schedule();
+    let mut t = 0.0;
+    for &(h, tau) in &sched[..20] {
+        inst.set_real(&[VR_HUB_TORQUE], &[tau]);
+        assert_eq!(inst.do_step(t, h), OK);
+        t += h;
+    }
+    let t_saved = t;
+    let state = inst.get_state();
+    let run = |inst: &Inst, mut t: f64| -> Vec<Vec<u64>> {
+        sched[20..]
+            .iter()
+            .map(|&(h, tau)| {
+                assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[tau]), OK);
+                assert_eq!(inst.do_step(t, h), OK, "{:?}", inst.logs());
+                t += h;
+                inst.outputs()
+            })
+            .collect()
+    };
+    let first = run(&inst, t_saved);
+    // roll back in the same instance
+    assert_eq!(inst.set_state(state), OK);
+    assert_eq!(run(&inst, t_saved), first);
+    // GetFMUstate on an existing state overwrites it in place
+    let mut scratch = inst.get_state();
+    let kept = scratch;
+    assert_eq!(unsafe { fmu().fmi2GetFMUstate(inst.c, &mut scratch) }, OK);
+    assert_eq!(scratch, kept, "GetFMUstate reuses the given state");
+    inst.free_state(scratch);
+
+    // serialize and restore in a fresh instance (still in the instantiated state)
+    let bytes = inst.serialize(state);
+    let other = instantiate(false);
+    let restored = other.deserialize(&bytes).unwrap();
+    assert_eq!(other.set_state(restored), OK);
+    assert_eq!(run(&other, t_saved), first);
+
+    // corrupted, truncated and foreign bytes are rejected; the instance is unchanged
+    assert_eq!(other.set_state(restored), OK);
+    let before = other.outputs();
+    let mut flipped = bytes.clone();
+    flipped[bytes.len() / 2] ^= 0x40;
+    assert_eq!(other.deserialize(&flipped), Err(ERROR));
+    assert!(other.logged("checksum"));
+    for n in [0, 7, 19, 27, bytes.len() - 1] {
+        assert_eq!(
+            other.deserialize(&bytes[..n]),
+            Err(ERROR),
+            "truncated to {n}"
+        );
+    }
+    let mut versioned = bytes.clone();
+    versioned[8] = 99;
+    assert_eq!(other.deserialize(&versioned), Err(ERROR));
+    assert_eq!(
+        other.deserialize(b"not a state at all, just text"),
+        Err(ERROR)
+    );
+    assert_eq!(other.outputs(), before);
+    assert_eq!(run(&other, t_saved), first);
+
+    // a too small buffer is an error, not an overflow
+    let mut small = vec![0u8; 8];
+    let st = unsafe {
+        fmu().fmi2SerializeFMUstate(inst.c, state, small.as_mut_ptr().cast::<c_char>(), 8)
+    };
+    assert_eq!(st, ERROR);
+    other.free_state(restored);
+    inst.free_state(state);
+    // freeing a NULL state is a no-op
+    let mut null: fmi2FMUstate = ptr::null_mut();
+    assert_eq!(unsafe { fmu().fmi2FreeFMUstate(inst.c, &mut null) }, OK);
+}
+
+#[test]
+fn state_from_initialization_mode_restores_initialization_mode() {
+    let inst = instantiate(false);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.set_real(&[vr("zeta1")], &[0.002]), OK);
+    let s = inst.get_state();
+    assert_eq!(inst.exit_init(), OK);
+    assert_eq!(inst.do_step(0.0, 0.1), OK);
+    assert_eq!(inst.set_state(s), OK);
+    // back in initialization mode: parameters settable, doStep not allowed
+    assert_eq!(inst.do_step(0.0, 0.1), ERROR);
+    assert_eq!(inst.get_real(&[vr("zeta1")]).unwrap(), vec![0.002]);
+    assert_eq!(inst.exit_init(), OK);
+    let sim = Simulator::new(Params {
+        zeta1: 0.002,
+        ..Params::default()
+    })
+    .unwrap();
+    assert_eq!(inst.outputs(), library_outputs(&sim));
+    inst.free_state(s);
+}
+
+#[test]
+fn two_instances_run_side_by_side_and_in_threads() {
+    let a = instantiate(false);
+    let b = instantiate(false);
+    assert_eq!(b.set_real(&[vr("viscous_friction")], &[0.008]), OK);
+    a.start(0.0);
+    b.start(0.0);
+    let mut sa = Simulator::new(Params::default()).unwrap();
+    let mut sb = Simulator::new(Params {
+        viscous_friction: 0.008,
+        ..Params::default()
+    })
+    .unwrap();
+    let mut t = 0.0;
+    for (h, tau) in schedule().into_iter().take(30) {
+        a.set_real(&[VR_HUB_TORQUE], &[tau]);
+        b.set_real(&[VR_HUB_TORQUE], &[-tau]);
+        assert_eq!(a.do_step(t, h), OK);
+        assert_eq!(b.do_step(t, h), OK);
+        sa.advance(h, tau).unwrap();
+        sb.advance(h, -tau).unwrap();
+        t += h;
+        assert_eq!(a.outputs(), library_outputs(&sa));
+        assert_eq!(b.outputs(), library_outputs(&sb));
+    }
+    drop((a, b));
+
+    let threads: Vec<_> = (0..4)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let inst = instantiate(false);
+                let v0 = -1.0 - 0.25 * k as f64;
+                assert_eq!(inst.set_real(&[vr("impact_velocity")], &[v0]), OK);
+                inst.start(0.0);
+                let mut sim = Simulator::new(Params {
+                    impact_velocity: v0,
+                    ..Params::default()
+                })
+                .unwrap();
+                let mut t = 0.0;
+                for _ in 0..200 {
+                    assert_eq!(inst.do_step(t, 1e-3), OK);
+                    sim.advance(1e-3, 0.0).unwrap();
+                    t += 1e-3;
+                }
+                assert_eq!(inst.outputs(), library_outputs(&sim));
+            })
+        })
+        .collect();
+    for th in threads {
+        th.join().unwrap();
+    }
+}
+
+#[test]
+fn wrong_call_order_is_an_error_and_changes_nothing() {
+    let inst = instantiate(false);
+    assert_eq!(inst.do_step(0.0, 1e-3), ERROR);
+    assert!(inst.logged("fmi2DoStep: Illegal call sequence"));
+    assert_eq!(
+        inst.get_real(&[vr("hub_angle")]),
+        Err(ERROR),
+        "no GetReal when instantiated"
+    );
+    assert!(inst.logged("fmi2GetReal: Illegal call sequence"));
+    assert_eq!(inst.exit_init(), ERROR);
+    assert!(inst.logged("fmi2ExitInitializationMode: Illegal call sequence"));
+    assert_eq!(unsafe { fmu().fmi2Terminate(inst.c) }, ERROR);
+    assert_eq!(unsafe { fmu().fmi2CancelStep(inst.c) }, ERROR);
+    assert!(inst.logged("fmi2CancelStep: Illegal call sequence"));
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(
+        inst.setup(0.0, None),
+        ERROR,
+        "SetupExperiment only when instantiated"
+    );
+    assert_eq!(inst.enter_init(), ERROR);
+    assert_eq!(inst.exit_init(), OK);
+    assert_eq!(
+        inst.do_step(0.0, 1e-3),
+        OK,
+        "the errors left the instance usable"
+    );
+    assert_eq!(unsafe { fmu().fmi2Terminate(inst.c) }, OK);
+    assert_eq!(inst.do_step(1e-3, 1e-3), ERROR);
+    assert!(inst.logged("Illegal call sequence"));
+    assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[0.1]), ERROR);
+    assert!(
+        inst.get_real(&[vr("hub_angle")]).is_ok(),
+        "outputs readable after terminate"
+    );
+    // reset: back to instantiated with default parameters
+    assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
+    assert_eq!(inst.set_real(&[vr("L")], &[0.5]), OK);
+    assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
+    inst.start(0.0);
+    assert_eq!(inst.get_real(&[vr("L")]).unwrap(), vec![0.7652]);
+    let sim = Simulator::new(Params::default()).unwrap();
+    assert_eq!(inst.outputs(), library_outputs(&sim));
+    // a NULL instance is an error, not a crash
+    assert_eq!(
+        unsafe { fmu().fmi2DoStep(ptr::null_mut(), 0.0, 1e-3, 0) },
+        ERROR
+    );
+    unsafe { fmu().fmi2FreeInstance(ptr::null_mut()) };
+}
+
+#[test]
+fn bad_values_are_rejected_and_change_nothing() {
+    let inst = instantiate(false);
+    let l = vr("L");
+    for bad in [f64::NAN, -1.0, 0.0, f64::INFINITY] {
+        assert_eq!(inst.set_real(&[l], &[bad]), ERROR, "L = {bad}");
+    }
+    assert!(inst.logged("parameter L"));
+    // a batch with one bad value changes nothing
+    assert_eq!(inst.set_real(&[vr("E"), vr("zeta1")], &[7e10, 1.5]), ERROR);
+    assert_eq!(inst.set_int(&[vr("elements")], &[0]), ERROR);
+    assert_eq!(inst.set_int(&[vr("elements")], &[-3]), ERROR);
+    assert_eq!(
+        inst.set_real(&[vr("elements")], &[8.0]),
+        ERROR,
+        "Integer through SetReal"
+    );
+    assert_eq!(inst.set_real(&[9999], &[1.0]), ERROR);
+    assert_eq!(
+        inst.set_real(&[vr("hub_angle")], &[1.0]),
+        ERROR,
+        "outputs cannot be set"
+    );
+    assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[f64::NAN]), ERROR);
+    let one = [1i32];
+    let st = unsafe { fmu().fmi2SetBoolean(inst.c, [vr("stuck")].as_ptr(), 1, one.as_ptr()) };
+    assert_eq!(st, ERROR);
+    assert_eq!(
+        unsafe { fmu().fmi2SetReal(inst.c, ptr::null(), 2, ptr::null()) },
+        ERROR
+    );
+    // combined conditions fail at fmi2ExitInitializationMode, naming the parameter
+    assert_eq!(inst.set_int(&[vr("impact_modes")], &[31]), OK);
+    assert_eq!(inst.enter_init(), OK);
+    // reading outputs needs a simulator: the same error
+    assert_eq!(inst.get_real(&[vr("hub_angle")]), Err(ERROR));
+    inst.clear_log();
+    assert_eq!(inst.exit_init(), ERROR);
+    assert!(inst.logged("impact_modes"));
+    assert_eq!(inst.set_int(&[vr("impact_modes")], &[3]), OK);
+    assert_eq!(inst.exit_init(), OK);
+    let sim0 = Simulator::new(Params::default()).unwrap();
+    assert_eq!(
+        inst.outputs(),
+        library_outputs(&sim0),
+        "all rejected values left no trace"
+    );
+
+    // in step mode: fixed parameters are rejected, tunable ones go to the simulator
+    assert_eq!(inst.set_real(&[l], &[0.5]), ERROR);
+    assert!(inst.logged("fixed"));
+    assert_eq!(inst.set_real(&[vr("static_friction_pos")], &[-0.1]), ERROR);
+    assert_eq!(inst.set_real(&[vr("static_friction_pos")], &[0.03]), OK);
+    let mut sim = Simulator::new(Params::default()).unwrap();
+    sim.set_tunable("static_friction_pos", 0.03).unwrap();
+    assert_eq!(inst.do_step(0.0, 0.05), OK);
+    sim.advance(0.05, 0.0).unwrap();
+    assert_eq!(inst.outputs(), library_outputs(&sim));
+
+    // step arguments
+    let before = inst.outputs();
+    assert_eq!(
+        inst.do_step(0.04, 1e-3),
+        ERROR,
+        "communication point mismatch"
+    );
+    assert!(inst.logged("does not match"));
+    assert_eq!(inst.do_step(0.05, 0.0), ERROR);
+    assert_eq!(inst.do_step(0.05, -1e-3), ERROR);
+    assert_eq!(inst.do_step(0.05, f64::NAN), ERROR);
+    assert_eq!(inst.do_step(f64::NAN, 1e-3), ERROR);
+    assert_eq!(inst.outputs(), before);
+    assert_eq!(
+        inst.do_step(0.05 + 1e-12, 1e-3),
+        OK,
+        "round-off drift is tolerated"
+    );
+    sim.advance(1e-3, 0.0).unwrap();
+    assert_eq!(inst.outputs(), library_outputs(&sim));
+}
+
+#[test]
+fn stop_time_is_enforced() {
+    let inst = instantiate(false);
+    assert_eq!(inst.setup(0.0, Some(0.01)), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.exit_init(), OK);
+    assert_eq!(inst.do_step(0.0, 0.009999999999999787), OK);
+    assert_eq!(inst.do_step(0.009999999999999787, 0.001), ERROR);
+    assert!(inst.logged("stopTime"));
+    let bad = instantiate(false);
+    assert_eq!(bad.setup(1.0, Some(0.5)), ERROR);
+    assert_eq!(bad.setup(f64::NAN, None), ERROR);
+}
+
+#[test]
+fn instantiate_checks_its_arguments() {
+    let e = try_instantiate(Some(c"arm"), fmi2Type_fmi2CoSimulation, "{wrong}", false)
+        .err()
+        .expect("a wrong GUID gives NULL");
+    assert!(
+        e.iter()
+            .any(|l| l.message.contains("GUID") && l.status == ERROR),
+        "{e:?}"
+    );
+    let e = try_instantiate(Some(c"arm"), fmi2Type_fmi2ModelExchange, guid(), false)
+        .err()
+        .expect("Model Exchange gives NULL");
+    assert!(
+        e.iter().any(|l| l.message.contains("Co-Simulation")),
+        "{e:?}"
+    );
+    assert!(try_instantiate(None, fmi2Type_fmi2CoSimulation, guid(), false).is_err());
+    assert!(try_instantiate(Some(c""), fmi2Type_fmi2CoSimulation, guid(), false).is_err());
+    let g = CString::new(guid()).unwrap();
+    let c = unsafe {
+        fmu().fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            g.as_ptr(),
+            ptr::null(),
+            ptr::null(),
+            0,
+            0,
+        )
+    };
+    assert!(c.is_null(), "NULL callbacks give NULL");
+    // a NULL resource location is fine
+    let log: Sink = Mutex::new(Vec::new());
+    let cb = callbacks(&log);
+    let c = unsafe {
+        fmu().fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            g.as_ptr(),
+            ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    unsafe { fmu().fmi2FreeInstance(c) };
+}
+
+#[test]
+fn unsupported_functions_say_so() {
+    let inst = instantiate(false);
+    inst.start(0.0);
+    let (vu, vk, dv) = ([vr("hub_angle")], [VR_HUB_TORQUE], [1.0]);
+    let mut out = [0.0];
+    let st = unsafe {
+        fmu().fmi2GetDirectionalDerivative(
+            inst.c,
+            vu.as_ptr(),
+            1,
+            vk.as_ptr(),
+            1,
+            dv.as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, ERROR);
+    assert!(inst.logged("providesDirectionalDerivative"));
+    let order = [1];
+    let st = unsafe {
+        fmu().fmi2SetRealInputDerivatives(inst.c, vk.as_ptr(), 1, order.as_ptr(), dv.as_ptr())
+    };
+    assert_eq!(st, ERROR);
+    let st = unsafe {
+        fmu().fmi2GetRealOutputDerivatives(inst.c, vu.as_ptr(), 1, order.as_ptr(), out.as_mut_ptr())
+    };
+    assert_eq!(st, ERROR);
+    let mut status = OK;
+    let st = unsafe { fmu().fmi2GetStatus(inst.c, fmi2StatusKind_fmi2DoStepStatus, &mut status) };
+    assert_eq!(st, DISCARD);
+    let mut s: fmi2String = ptr::null();
+    let st = unsafe { fmu().fmi2GetStringStatus(inst.c, fmi2StatusKind_fmi2PendingStatus, &mut s) };
+    assert_eq!(st, DISCARD);
+    let mut i = 0;
+    let st = unsafe {
+        fmu().fmi2GetIntegerStatus(inst.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut i)
+    };
+    assert_eq!(st, DISCARD);
+    let mut b = 7;
+    let st = unsafe { fmu().fmi2GetBooleanStatus(inst.c, fmi2StatusKind_fmi2Terminated, &mut b) };
+    assert_eq!((st, b), (OK, 0));
+    // no String variables
+    let mut sv: [fmi2String; 1] = [ptr::null()];
+    let st = unsafe { fmu().fmi2GetString(inst.c, vu.as_ptr(), 1, sv.as_mut_ptr()) };
+    assert_eq!(st, ERROR);
+    let st = unsafe { fmu().fmi2GetString(inst.c, ptr::null(), 0, ptr::null_mut()) };
+    assert_eq!(st, OK);
+}
+
+#[test]
+fn debug_logging_follows_the_categories() {
+    let inst = instantiate(false);
+    // errors are logged by default, events are not
+    assert_eq!(inst.do_step(0.0, 1e-3), ERROR);
+    let logs = inst.logs();
+    assert!(
+        logs.iter()
+            .all(|l| l.category == "logStatusError" && l.status == ERROR)
+    );
+    assert_eq!(logs.len(), 1);
+    inst.clear_log();
+    inst.start(0.0);
+    assert!(
+        inst.logs().is_empty(),
+        "logEvents is off: {:?}",
+        inst.logs()
+    );
+    let cats = [c"logEvents".as_ptr()];
+    let st = unsafe { fmu().fmi2SetDebugLogging(inst.c, 1, 1, cats.as_ptr()) };
+    assert_eq!(st, OK);
+    let bad = [c"logNothing".as_ptr()];
+    assert_eq!(
+        unsafe { fmu().fmi2SetDebugLogging(inst.c, 1, 1, bad.as_ptr()) },
+        ERROR
+    );
+    assert!(inst.logged("unknown log category"));
+    // switch everything off: not even errors are logged
+    assert_eq!(
+        unsafe { fmu().fmi2SetDebugLogging(inst.c, 0, 0, ptr::null()) },
+        OK
+    );
+    assert_eq!(inst.do_step(1.0, 1e-3), ERROR);
+    assert!(inst.logs().is_empty());
+    // logAll traces calls
+    assert_eq!(
+        unsafe { fmu().fmi2SetDebugLogging(inst.c, 1, 0, ptr::null()) },
+        OK
+    );
+    assert_eq!(inst.do_step(0.0, 1e-3), OK);
+    assert!(
+        inst.logs()
+            .iter()
+            .any(|l| l.category == "logAll" && l.message.contains("fmi2DoStep"))
+    );
+}

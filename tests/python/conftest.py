@@ -1,0 +1,106 @@
+"""Shared fixtures of the Python FMU tests (fmpy, libcosimpy).
+
+The FMU and the CLI are located at fmu/FlexibleArm.fmu and target/release/flexarm; the
+environment variables FLEXARM_FMU and FLEXARM_BIN override them. A missing file fails the
+tests with a message saying how to build it: nothing is skipped.
+"""
+
+import ctypes
+import os
+import pathlib
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def _located(env, default, what, how):
+    path = pathlib.Path(os.environ.get(env, ROOT / default))
+    if not path.is_file():
+        pytest.fail(f"{what} not found at {path}: {how} (or point {env} to it)", pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    return _located(
+        "FLEXARM_FMU",
+        "fmu/FlexibleArm.fmu",
+        "the FMU",
+        "build it with `cargo build --release && target/release/flexarm package --out fmu/FlexibleArm.fmu`",
+    )
+
+
+@pytest.fixture(scope="session")
+def cli_path():
+    return _located(
+        "FLEXARM_BIN", "target/release/flexarm", "the flexarm CLI", "build it with `cargo build --release`"
+    )
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    return read_model_description(str(fmu_path))
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path, tmp_path_factory):
+    return extract(str(fmu_path), unzipdir=str(tmp_path_factory.mktemp("fmu")))
+
+
+@pytest.fixture(scope="session")
+def vrs(model_description):
+    """Value reference by variable name."""
+    return {v.name: v.valueReference for v in model_description.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def output_names(model_description):
+    return [v.name for v in model_description.modelVariables if v.causality == "output"]
+
+
+class Log:
+    """Collects the FMU's log messages through fmpy's C logger proxy (it formats the
+    variadic arguments)."""
+
+    def __init__(self):
+        self.messages = []
+
+        def log(_env, _name, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self._fn = fmi2CallbackLoggerTYPE(log)
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._fn
+        from fmpy.logging import addLoggerProxy
+
+        addLoggerProxy(ctypes.byref(self.callbacks))
+
+    def contains(self, text):
+        return any(text in m for _, _, m in self.messages)
+
+
+@pytest.fixture
+def make_slave(model_description, unzipdir):
+    """Factory of instantiated FMU2Slave objects with a collecting logger; frees them after
+    the test."""
+    made = []
+
+    def make(name="arm", logging_on=False):
+        log = Log()
+        slave = FMU2Slave(
+            guid=model_description.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=model_description.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        slave.instantiate(callbacks=log.callbacks, loggingOn=logging_on)
+        slave.log = log
+        made.append(slave)
+        return slave
+
+    yield make
+    for slave in made:
+        slave.freeInstance()

@@ -328,31 +328,50 @@ fn cmd_simulate(
     write_csv(out, &time, &data)?;
     eprintln!("wrote {} rows to {}", time.len(), out.display());
     if let Some(png) = plot {
-        let angle_deg: Vec<f64> = column(&data, "hub_angle")
-            .iter()
-            .map(|a| a.to_degrees())
-            .collect();
-        let tip_mm: Vec<f64> = column(&data, "tip_deflection")
-            .iter()
-            .map(|w| w * 1e3)
-            .collect();
-        stacked(
+        plot_runs(
             png,
             &format!("flexarm: impact at v0 = {v} m/s"),
-            "time (s)",
-            &[
-                Panel {
-                    ylabel: "hub angle (deg)",
-                    curves: vec![("", &time, &angle_deg)],
-                },
-                Panel {
-                    ylabel: "tip deflection w(L) (mm)",
-                    curves: vec![("", &time, &tip_mm)],
-                },
-            ],
+            &[("", &time, &data)],
         )?;
-        eprintln!("wrote {}", png.display());
     }
+    Ok(())
+}
+
+/// The paper's figure layout: hub angle (deg) and tip deflection (mm) against time after the
+/// impact, one curve per run (legend, time, output columns).
+fn plot_runs(png: &Path, title: &str, runs: &[(&str, &[f64], &[Vec<f64>])]) -> Result<(), String> {
+    let scaled = |name: &str, k: f64| -> Vec<Vec<f64>> {
+        runs.iter()
+            .map(|r| column(r.2, name).iter().map(|x| x * k).collect())
+            .collect()
+    };
+    let deg = scaled("hub_angle", 180.0 / std::f64::consts::PI);
+    let tip = scaled("tip_deflection", 1e3);
+    fn curves<'a>(
+        runs: &'a [(&'a str, &'a [f64], &'a [Vec<f64>])],
+        y: &'a [Vec<f64>],
+    ) -> Vec<(&'a str, &'a [f64], &'a [f64])> {
+        runs.iter()
+            .zip(y)
+            .map(|(r, y)| (r.0, r.1, &y[..]))
+            .collect()
+    }
+    stacked(
+        png,
+        title,
+        "time after impact (s)",
+        &[
+            Panel {
+                ylabel: "hub angle (deg)",
+                curves: curves(runs, &deg),
+            },
+            Panel {
+                ylabel: "tip deflection w(L) (mm)",
+                curves: curves(runs, &tip),
+            },
+        ],
+    )?;
+    eprintln!("wrote {}", png.display());
     Ok(())
 }
 
@@ -494,33 +513,11 @@ fn cmd_showcase(out_dir: &Path, stop_time: f64, csv: bool, p: &ParamArgs) -> Res
                 let path = out_dir.join(format!("{stem}_{}.csv", runs.len()));
                 write_csv(&path, &time, &data)?;
             }
-            let deg: Vec<f64> = column(&data, "hub_angle")
-                .iter()
-                .map(|a| a.to_degrees())
-                .collect();
-            let tip: Vec<f64> = column(&data, "tip_deflection")
-                .iter()
-                .map(|w| w * 1e3)
-                .collect();
-            runs.push((*legend, time, deg, tip));
+            runs.push((*legend, time, data));
         }
-        let png = out_dir.join(format!("{stem}.png"));
-        stacked(
-            &png,
-            title,
-            "time after impact (s)",
-            &[
-                Panel {
-                    ylabel: "hub angle (deg)",
-                    curves: runs.iter().map(|r| (r.0, &r.1[..], &r.2[..])).collect(),
-                },
-                Panel {
-                    ylabel: "tip deflection w(L) (mm)",
-                    curves: runs.iter().map(|r| (r.0, &r.1[..], &r.3[..])).collect(),
-                },
-            ],
-        )?;
-        eprintln!("wrote {}", png.display());
+        let refs: Vec<(&str, &[f64], &[Vec<f64>])> =
+            runs.iter().map(|r| (r.0, &r.1[..], &r.2[..])).collect();
+        plot_runs(&out_dir.join(format!("{stem}.png")), title, &refs)?;
     }
     Ok(())
 }

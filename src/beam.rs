@@ -221,13 +221,8 @@ mod tests {
         let me = element_mass(p.mass_per_length(), m.le);
         mr[0] += me[2][1];
         mr[1] += me[3][1];
-        for k in 0..nb {
-            assert!(
-                (mr[k] - m.m_jb[k]).abs() < 1e-14,
-                "{k}: {} {}",
-                mr[k],
-                m.m_jb[k]
-            );
+        for (k, (x, y)) in mr.iter().zip(&m.m_jb).enumerate() {
+            assert!((x - y).abs() < 1e-14, "{k}: {x} {y}");
         }
         let q = p.mass_per_length();
         let expect = p.hub_inertia + q * p.L.powi(3) / 3.0 + p.tip_mass * p.L * p.L;

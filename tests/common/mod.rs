@@ -1,0 +1,227 @@
+//! Shared, independent references for the validation tests: the analytic Euler-Bernoulli
+//! frequency equations of the arm (derived below, not taken from the crate), a root finder, and
+//! the exact free response of a damped single-DOF oscillator.
+//!
+//! Each test binary uses a different subset of these helpers.
+#![allow(dead_code)]
+
+use flexarm::Params;
+
+/// Machine epsilon.
+pub const EPS: f64 = f64::EPSILON;
+
+// ---------------------------------------------------------------------------------------------
+// Analytic frequency equations
+// ---------------------------------------------------------------------------------------------
+//
+// Transverse displacement of the beam y(x, t) = x theta + w (the rigid-body line plus the
+// elastic deflection), Euler-Bernoulli beam EI y'''' + q y'' = 0, harmonic y = Y(x) sin(omega t):
+//     Y'''' = beta^4 Y,  beta^4 = q omega^2 / EI,  lambda = beta L.
+// General solution, written with bounded exponentials instead of cosh / sinh so that the 4x4
+// determinant stays well scaled for large lambda (same span, since beta != 0):
+//     Y = C1 cos(beta x) + C2 sin(beta x) + C3 e^{-beta x} + C4 e^{beta (x - L)}.
+// The k-th derivative divided by beta^k of each basis function:
+//     cos:  ( cos, -sin, -cos,  sin)       sin:  ( sin,  cos, -sin, -cos)
+//     e^{-beta x}:  e^{-beta x} (1, -1, 1, -1)       e^{beta (x-L)}:  e^{beta (x-L)} (1, 1, 1, 1)
+//
+// Boundary conditions from Hamilton's principle with
+//     T = 1/2 int q ydot^2 dx + 1/2 Mt ydot(L)^2 + 1/2 J_H ydot'(0)^2,   V = 1/2 int EI y''^2 dx,
+// where y'(0) = theta (w'(0) = 0). Integrating delta V by parts twice,
+//     delta V = [EI y'' delta y']_0^L - [EI y''' delta y]_0^L + int EI y'''' delta y dx,
+// and delta T (after integrating by parts in time) gives -Mt ydd(L) delta y(L) - J_H ydd'(0)
+// delta y'(0). The free boundary terms must vanish:
+//   x = L, delta y'(L):  EI Y''(L) = 0;
+//   x = L, delta y(L):   EI y'''(L) - Mt ydd(L) = 0   =>  EI Y'''(L) = -Mt omega^2 Y(L);
+//   x = 0, delta y'(0):  EI y''(0) - J_H ydd'(0) = 0  =>  J_H theta'' = EI y''(0),
+//                        i.e. EI Y''(0) = -J_H omega^2 Y'(0)  (hub free);
+//   x = 0:               Y(0) = 0 always; Y'(0) = 0 when the hub is held (clamped).
+// Dividing by EI beta^k and using omega^2 = EI beta^4 / q:
+//   tip:  Y'''/beta^3 + mu lambda Y = 0,           mu = Mt / (q L);
+//   hub:  Y''/beta^2 + j lambda^3 Y'/beta = 0,     j = J_H / (q L^3).
+
+/// Boundary condition at the hub for the analytic frequency equation.
+#[derive(Clone, Copy, Debug)]
+pub enum HubBc {
+    /// Y(0) = Y'(0) = 0.
+    Clamped,
+    /// Y(0) = 0, EI Y''(0) = -J_H omega^2 Y'(0), with J_H in kg m^2.
+    Free { j_h: f64 },
+}
+
+/// Determinant of a 4x4 matrix by Gaussian elimination with partial pivoting.
+pub fn det4(mut a: [[f64; 4]; 4]) -> f64 {
+    let mut det = 1.0;
+    for c in 0..4 {
+        let p = (c..4)
+            .max_by(|&i, &k| a[i][c].abs().total_cmp(&a[k][c].abs()))
+            .unwrap();
+        if a[p][c] == 0.0 {
+            return 0.0;
+        }
+        if p != c {
+            a.swap(p, c);
+            det = -det;
+        }
+        det *= a[c][c];
+        let pivot = a[c];
+        for row in a.iter_mut().skip(c + 1) {
+            let f = row[c] / pivot[c];
+            for (x, y) in row.iter_mut().zip(&pivot).skip(c) {
+                *x -= f * y;
+            }
+        }
+    }
+    det
+}
+
+/// The (scaled) frequency determinant D(lambda) for the tip-mass ratio `mu` and the hub
+/// condition `hub` (already made dimensionless: `j` = J_H / (q L^3)).
+pub fn frequency_determinant(lambda: f64, mu: f64, j: Option<f64>) -> f64 {
+    let (s, c) = lambda.sin_cos();
+    let e = (-lambda).exp();
+    let ml = mu * lambda;
+    let row0 = [1.0, 0.0, 1.0, e]; // Y(0)
+    let row1 = match j {
+        // Y'(0) / beta
+        None => [0.0, 1.0, -1.0, e],
+        // Y''(0)/beta^2 + j lambda^3 Y'(0)/beta
+        Some(j) => {
+            let jl = j * lambda.powi(3);
+            [-1.0, jl, 1.0 - jl, e * (1.0 + jl)]
+        }
+    };
+    let row2 = [-c, -s, e, 1.0]; // Y''(L) / beta^2
+    // Y'''(L)/beta^3 + mu lambda Y(L)
+    let row3 = [s + ml * c, -c + ml * s, e * (ml - 1.0), 1.0 + ml];
+    det4([row0, row1, row2, row3])
+}
+
+/// Bisection to full precision on a bracket [a, b] with a sign change of `f`.
+pub fn bisect(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    let mut fa = f(a);
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        let fm = f(m);
+        if fm == 0.0 {
+            return m;
+        }
+        if (fm < 0.0) == (fa < 0.0) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// The first `count` roots lambda > `start` of D(lambda): a scan with step 0.01 (the roots are
+/// about pi apart, so no pair can hide in one step) and bisection in each bracket.
+pub fn lambda_roots(mu: f64, j: Option<f64>, start: f64, count: usize) -> Vec<f64> {
+    let f = |l: f64| frequency_determinant(l, mu, j);
+    let mut roots = Vec::new();
+    let h = 0.01;
+    let mut a = start;
+    let mut fa = f(a);
+    while roots.len() < count {
+        let b = a + h;
+        let fb = f(b);
+        if fa == 0.0 || (fa < 0.0) != (fb < 0.0) {
+            roots.push(bisect(&f, a, b));
+        }
+        a = b;
+        fa = fb;
+        assert!(a < 200.0, "root scan ran away");
+    }
+    roots
+}
+
+/// omega = lambda^2 / L^2 sqrt(EI / q) (rad/s).
+pub fn omega_of_lambda(p: &Params, lambda: f64) -> f64 {
+    lambda * lambda / (p.L * p.L) * (p.ei() / p.mass_per_length()).sqrt()
+}
+
+/// lambda = beta L of a frequency omega.
+pub fn lambda_of_omega(p: &Params, omega: f64) -> f64 {
+    (omega * omega * p.mass_per_length() / p.ei()).powf(0.25) * p.L
+}
+
+/// The first `count` analytic (continuum) natural frequencies (rad/s) of the arm with the
+/// given hub condition; for a free hub the rigid-body mode (lambda = 0) is excluded.
+pub fn analytic_frequencies(p: &Params, hub: HubBc, count: usize) -> Vec<f64> {
+    let q = p.mass_per_length();
+    let mu = p.tip_mass / (q * p.L);
+    let j = match hub {
+        HubBc::Clamped => None,
+        HubBc::Free { j_h } => Some(j_h / (q * p.L.powi(3))),
+    };
+    // start above the rigid-body root lambda = 0 of the free hub
+    lambda_roots(mu, j, 0.05, count)
+        .into_iter()
+        .map(|l| omega_of_lambda(p, l))
+        .collect()
+}
+
+/// Leading term of the relative frequency error of cubic Hermite elements with consistent
+/// mass: (omega_h - omega) / omega ~ (beta h)^4 / 1440 (the eigenvalue omega^2 errs by
+/// (beta h)^4 / 720), h = L / N. Positive: a conforming consistent-mass model is a
+/// Rayleigh-Ritz approximation, so omega_h >= omega.
+pub fn hermite_relative_error(p: &Params, omega: f64, n_el: u32) -> f64 {
+    let bh = lambda_of_omega(p, omega) / n_el as f64;
+    bh.powi(4) / 1440.0
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exact free response of a damped oscillator
+// ---------------------------------------------------------------------------------------------
+
+/// (eta(t), eta'(t)) of eta'' + 2 zeta omega eta' + omega^2 eta = 0 from (eta0, deta0), for any
+/// zeta >= 0 (under-, critically and over-damped).
+pub fn damped_free(omega: f64, zeta: f64, eta0: f64, deta0: f64, t: f64) -> (f64, f64) {
+    let s = zeta * omega;
+    if zeta < 1.0 {
+        let wd = omega * (1.0 - zeta * zeta).sqrt();
+        let b = (deta0 + s * eta0) / wd;
+        let (sn, cs) = (wd * t).sin_cos();
+        let d = (-s * t).exp();
+        let eta = d * (eta0 * cs + b * sn);
+        let deta = d * ((wd * b - s * eta0) * cs - (wd * eta0 + s * b) * sn);
+        (eta, deta)
+    } else if zeta == 1.0 {
+        // eta = (eta0 + (deta0 + s eta0) t) e^{-s t}
+        let d = (-s * t).exp();
+        let b = deta0 + s * eta0;
+        (d * (eta0 + b * t), d * (b - s * (eta0 + b * t)))
+    } else {
+        // eta = A e^{r1 t} + B e^{r2 t}, r1,2 = -s -+ wh
+        let wh = omega * (zeta * zeta - 1.0).sqrt();
+        let (r1, r2) = (-s - wh, -s + wh);
+        let bb = (deta0 - r1 * eta0) / (r2 - r1);
+        let aa = eta0 - bb;
+        let (e1, e2) = ((r1 * t).exp(), (r2 * t).exp());
+        (aa * e1 + bb * e2, aa * r1 * e1 + bb * r2 * e2)
+    }
+}
+
+/// Least-squares slope of log(y) against log(x).
+pub fn loglog_slope(x: &[f64], y: &[f64]) -> f64 {
+    let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
+    let ly: Vec<f64> = y.iter().map(|v| v.ln()).collect();
+    let n = lx.len() as f64;
+    let mx = lx.iter().sum::<f64>() / n;
+    let my = ly.iter().sum::<f64>() / n;
+    let sxy: f64 = lx.iter().zip(&ly).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = lx.iter().map(|a| (a - mx) * (a - mx)).sum();
+    sxy / sxx
+}
+
+/// Dense symmetric product x^T A y for row-major `a` (n x n).
+pub fn dense_form(a: &[f64], x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len();
+    (0..n)
+        .map(|i| x[i] * (0..n).map(|k| a[i * n + k] * y[k]).sum::<f64>())
+        .sum()
+}

@@ -339,7 +339,10 @@ fn cmd_simulate(
 
 /// The paper's figure layout: hub angle (deg) and tip deflection (mm) against time after the
 /// impact, one curve per run (legend, time, output columns).
-fn plot_runs(png: &Path, title: &str, runs: &[(&str, &[f64], &[Vec<f64>])]) -> Result<(), String> {
+/// One run to plot: legend, time (s), output columns in table order.
+type Run<'a> = (&'a str, &'a [f64], &'a [Vec<f64>]);
+
+fn plot_runs(png: &Path, title: &str, runs: &[Run]) -> Result<(), String> {
     let scaled = |name: &str, k: f64| -> Vec<Vec<f64>> {
         runs.iter()
             .map(|r| column(r.2, name).iter().map(|x| x * k).collect())
@@ -347,10 +350,7 @@ fn plot_runs(png: &Path, title: &str, runs: &[(&str, &[f64], &[Vec<f64>])]) -> R
     };
     let deg = scaled("hub_angle", 180.0 / std::f64::consts::PI);
     let tip = scaled("tip_deflection", 1e3);
-    fn curves<'a>(
-        runs: &'a [(&'a str, &'a [f64], &'a [Vec<f64>])],
-        y: &'a [Vec<f64>],
-    ) -> Vec<(&'a str, &'a [f64], &'a [f64])> {
+    fn curves<'a>(runs: &'a [Run<'a>], y: &'a [Vec<f64>]) -> Vec<(&'a str, &'a [f64], &'a [f64])> {
         runs.iter()
             .zip(y)
             .map(|(r, y)| (r.0, r.1, &y[..]))
@@ -515,8 +515,7 @@ fn cmd_showcase(out_dir: &Path, stop_time: f64, csv: bool, p: &ParamArgs) -> Res
             }
             runs.push((*legend, time, data));
         }
-        let refs: Vec<(&str, &[f64], &[Vec<f64>])> =
-            runs.iter().map(|r| (r.0, &r.1[..], &r.2[..])).collect();
+        let refs: Vec<Run> = runs.iter().map(|r| (r.0, &r.1[..], &r.2[..])).collect();
         plot_runs(&out_dir.join(format!("{stem}.png")), title, &refs)?;
     }
     Ok(())

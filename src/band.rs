@@ -77,35 +77,19 @@ impl SymBand {
 
     /// `out = self * x`.
     pub fn mul_vec(&self, x: &[f64], out: &mut [f64]) {
-        let (n, kd) = (self.n, self.kd);
-        debug_assert!(x.len() == n && out.len() == n);
-        out.fill(0.0);
-        for i in 0..n {
-            let row = &self.data[i * (kd + 1)..(i + 1) * (kd + 1)];
-            let j0 = i.saturating_sub(kd);
-            let mut s = row[kd] * x[i];
-            for j in j0..i {
-                let a = row[kd - (i - j)];
-                s += a * x[j];
-                out[j] += a * x[i];
-            }
-            out[i] += s;
+        // the beam's half-bandwidth 3 has its own copy of the loop (same result, see below)
+        match self.kd {
+            3 => mul_vec_kd3(&self.data, self.n, x, out),
+            kd => mul_vec_impl(&self.data, self.n, kd, x, out),
         }
     }
 
     /// The quadratic form `x^T self x`.
     pub fn quad(&self, x: &[f64]) -> f64 {
-        let (n, kd) = (self.n, self.kd);
-        let mut s = 0.0;
-        for i in 0..n {
-            let row = &self.data[i * (kd + 1)..(i + 1) * (kd + 1)];
-            let mut off = 0.0;
-            for j in i.saturating_sub(kd)..i {
-                off += row[kd - (i - j)] * x[j];
-            }
-            s += x[i] * (row[kd] * x[i] + 2.0 * off);
+        match self.kd {
+            3 => quad_kd3(&self.data, self.n, x),
+            kd => quad_impl(&self.data, self.n, kd, x),
         }
-        s
     }
 
     /// Dense copy (row-major `n * n`), for eigen-analysis and reference solves.
@@ -163,27 +147,162 @@ pub struct BandCholesky {
 impl BandCholesky {
     /// Solves `A x = b` in place (`x` holds `b` on entry).
     pub fn solve_in_place(&self, x: &mut [f64]) {
-        let (n, kd) = (self.n, self.kd);
-        let w = kd + 1;
-        debug_assert_eq!(x.len(), n);
-        // forward: L y = b
-        for i in 0..n {
-            let row = &self.l[i * w..(i + 1) * w];
-            let mut s = x[i];
-            for k in i.saturating_sub(kd)..i {
-                s -= row[kd - (i - k)] * x[k];
-            }
-            x[i] = s / row[kd];
+        match self.kd {
+            3 => chol_solve_kd3(&self.l, self.n, x),
+            kd => chol_solve_impl(&self.l, self.n, kd, x),
         }
-        // backward: L^T x = y
-        for i in (0..n).rev() {
-            let mut s = x[i];
-            let k1 = (i + kd).min(n - 1);
-            for (k, xk) in x.iter().enumerate().take(k1 + 1).skip(i + 1) {
-                s -= self.l[k * w + (kd - (k - i))] * xk;
-            }
-            x[i] = s / self.l[i * w + kd];
+    }
+}
+
+// The half-bandwidth 3 of the beam, written out: the same operations in the same order as the
+// general loops (`*_impl`), so the results are bit-identical (a unit test checks this), but
+// without the loop and bounds overhead. The rows i < 3, whose band is cut by the matrix edge,
+// take the general loop.
+
+/// [`SymBand::mul_vec`] for half-bandwidth 3.
+fn mul_vec_kd3(data: &[f64], n: usize, x: &[f64], out: &mut [f64]) {
+    assert!(x.len() == n && out.len() == n && data.len() == 4 * n);
+    out.fill(0.0);
+    let head = n.min(3);
+    for i in 0..head {
+        let row = &data[4 * i..4 * i + 4];
+        let mut s = row[3] * x[i];
+        for j in 0..i {
+            let a = row[3 - (i - j)];
+            s += a * x[j];
+            out[j] += a * x[i];
         }
+        out[i] += s;
+    }
+    for i in head..n {
+        let row: &[f64; 4] = data[4 * i..4 * i + 4].try_into().expect("row of 4");
+        let xi = x[i];
+        let (x3, x2, x1) = (x[i - 3], x[i - 2], x[i - 1]);
+        let mut s = row[3] * xi;
+        s += row[0] * x3;
+        out[i - 3] += row[0] * xi;
+        s += row[1] * x2;
+        out[i - 2] += row[1] * xi;
+        s += row[2] * x1;
+        out[i - 1] += row[2] * xi;
+        out[i] += s;
+    }
+}
+
+/// [`SymBand::quad`] for half-bandwidth 3.
+fn quad_kd3(data: &[f64], n: usize, x: &[f64]) -> f64 {
+    assert!(x.len() == n && data.len() == 4 * n);
+    let mut s = 0.0;
+    let head = n.min(3);
+    for i in 0..head {
+        let row = &data[4 * i..4 * i + 4];
+        let mut off = 0.0;
+        for j in 0..i {
+            off += row[3 - (i - j)] * x[j];
+        }
+        s += x[i] * (row[3] * x[i] + 2.0 * off);
+    }
+    for i in head..n {
+        let row: &[f64; 4] = data[4 * i..4 * i + 4].try_into().expect("row of 4");
+        let mut off = 0.0;
+        off += row[0] * x[i - 3];
+        off += row[1] * x[i - 2];
+        off += row[2] * x[i - 1];
+        s += x[i] * (row[3] * x[i] + 2.0 * off);
+    }
+    s
+}
+
+/// [`BandCholesky::solve_in_place`] for half-bandwidth 3.
+fn chol_solve_kd3(l: &[f64], n: usize, x: &mut [f64]) {
+    assert!(x.len() == n && l.len() == 4 * n);
+    let head = n.min(3);
+    // forward: L y = b
+    for i in 0..head {
+        let row = &l[4 * i..4 * i + 4];
+        let mut s = x[i];
+        for k in 0..i {
+            s -= row[3 - (i - k)] * x[k];
+        }
+        x[i] = s / row[3];
+    }
+    for i in head..n {
+        let row: &[f64; 4] = l[4 * i..4 * i + 4].try_into().expect("row of 4");
+        let mut s = x[i];
+        s -= row[0] * x[i - 3];
+        s -= row[1] * x[i - 2];
+        s -= row[2] * x[i - 1];
+        x[i] = s / row[3];
+    }
+    // backward: L^T x = y; rows below n - 3 see fewer than 3 entries
+    for i in (0..n).rev() {
+        let mut s = x[i];
+        if i + 3 < n {
+            s -= l[4 * (i + 1) + 2] * x[i + 1];
+            s -= l[4 * (i + 2) + 1] * x[i + 2];
+            s -= l[4 * (i + 3)] * x[i + 3];
+        } else {
+            for k in i + 1..n {
+                s -= l[4 * k + (3 - (k - i))] * x[k];
+            }
+        }
+        x[i] = s / l[4 * i + 3];
+    }
+}
+
+/// [`SymBand::mul_vec`] on the raw band, any half-bandwidth.
+fn mul_vec_impl(data: &[f64], n: usize, kd: usize, x: &[f64], out: &mut [f64]) {
+    assert!(x.len() == n && out.len() == n && data.len() == n * (kd + 1));
+    out.fill(0.0);
+    for i in 0..n {
+        let row = &data[i * (kd + 1)..(i + 1) * (kd + 1)];
+        let j0 = i.saturating_sub(kd);
+        let mut s = row[kd] * x[i];
+        for j in j0..i {
+            let a = row[kd - (i - j)];
+            s += a * x[j];
+            out[j] += a * x[i];
+        }
+        out[i] += s;
+    }
+}
+
+/// [`SymBand::quad`] on the raw band, any half-bandwidth.
+fn quad_impl(data: &[f64], n: usize, kd: usize, x: &[f64]) -> f64 {
+    assert!(x.len() == n && data.len() == n * (kd + 1));
+    let mut s = 0.0;
+    for i in 0..n {
+        let row = &data[i * (kd + 1)..(i + 1) * (kd + 1)];
+        let mut off = 0.0;
+        for j in i.saturating_sub(kd)..i {
+            off += row[kd - (i - j)] * x[j];
+        }
+        s += x[i] * (row[kd] * x[i] + 2.0 * off);
+    }
+    s
+}
+
+/// [`BandCholesky::solve_in_place`] on the raw factor, any half-bandwidth.
+fn chol_solve_impl(l: &[f64], n: usize, kd: usize, x: &mut [f64]) {
+    let w = kd + 1;
+    assert!(x.len() == n && l.len() == n * w);
+    // forward: L y = b
+    for i in 0..n {
+        let row = &l[i * w..(i + 1) * w];
+        let mut s = x[i];
+        for k in i.saturating_sub(kd)..i {
+            s -= row[kd - (i - k)] * x[k];
+        }
+        x[i] = s / row[kd];
+    }
+    // backward: L^T x = y
+    for i in (0..n).rev() {
+        let mut s = x[i];
+        let k1 = (i + kd).min(n - 1);
+        for (k, xk) in x.iter().enumerate().take(k1 + 1).skip(i + 1) {
+            s -= l[k * w + (kd - (k - i))] * xk;
+        }
+        x[i] = s / l[i * w + kd];
     }
 }
 
@@ -236,7 +355,6 @@ impl ArrowSolver {
         &self.b
     }
 }
-
 
 // ---------------------------------------------------------------------------------------------
 // Node-block form of the beam block, for the time-stepping hot path
@@ -408,7 +526,7 @@ fn check_node_band(a: &SymBand) -> Result<usize, String> {
             a.kd()
         ));
     }
-    for p in 1..a.n() / 2 {
+    for p in 2..a.n() / 2 {
         if a.get(2 * p, 2 * p - 3) != 0.0 {
             return Err(format!("band entry ({}, {}) is not zero", 2 * p, 2 * p - 3));
         }
@@ -485,14 +603,15 @@ impl NodeLdl {
         let n = check_node_band(a)?;
         let mut nodes = vec![NodeFactor::default(); n];
         let mut dinv_prev = [P2::ZERO; 2];
-        for p in 0..n {
+        for (p, node) in nodes.iter_mut().enumerate() {
             let mut d = block(a, p, p);
             if p > 0 {
+                // D_p = A_p - E_p B_p^T with E_p = B_p D_{p-1}^-1
                 let b = block(a, p, p - 1);
                 let e = matmul2(&b, &dinv_prev);
                 let ebt = matmul2(&e, &transpose2(&b));
                 d = [d[0] - ebt[0], d[1] - ebt[1]];
-                nodes[p].e = M2::from_cols(e);
+                node.e = M2::from_cols(e);
             }
             // symmetric 2x2 inverse, off-diagonal averaged
             let (d00, d11) = (d[0].0[0], d[1].0[1]);
@@ -504,7 +623,7 @@ impl NodeLdl {
                 ));
             }
             let inv = [P2([d11 / det, -d01 / det]), P2([-d01 / det, d00 / det])];
-            nodes[p].dinv = M2::from_cols(inv);
+            node.dinv = M2::from_cols(inv);
             dinv_prev = inv;
         }
         Ok(Self { nodes })
@@ -615,6 +734,31 @@ mod tests {
     }
 
     #[test]
+    fn kd3_specialisation_is_bit_identical() {
+        for n in [1, 2, 3, 4, 5, 7, 23] {
+            let a = sample(n, 3);
+            let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos()).collect();
+            let (mut y3, mut yg) = (vec![0.0; n], vec![0.0; n]);
+            a.mul_vec(&x, &mut y3);
+            mul_vec_impl(&a.data, n, 3, &x, &mut yg);
+            assert_eq!(y3, yg, "mul_vec n = {n}");
+            let (q3, qg) = (a.quad(&x), quad_impl(&a.data, n, 3, &x));
+            assert_eq!(q3.to_bits(), qg.to_bits(), "quad n = {n}");
+            let f = a.cholesky().unwrap();
+            let (mut s3, mut sg) = (x.clone(), x.clone());
+            f.solve_in_place(&mut s3);
+            chol_solve_impl(&f.l, n, 3, &mut sg);
+            assert_eq!(s3, sg, "solve n = {n}");
+            // and the result is right
+            let mut back = vec![0.0; n];
+            a.mul_vec(&s3, &mut back);
+            for i in 0..n {
+                assert!((back[i] - x[i]).abs() < 1e-13, "{n} {i}");
+            }
+        }
+    }
+
+    #[test]
     fn node_ldl_matches_band_cholesky() {
         // a block-tridiagonal SPD matrix with the (2p, 2p-3) slot zero, badly scaled like the
         // beam (slope DOFs ~ 1e-6 of the deflection DOFs)
@@ -650,7 +794,11 @@ mod tests {
         let bp = pairs(&b);
         for p in 0..n / 2 {
             let prev = if p > 0 { P2(bp[p - 1]) } else { P2::ZERO };
-            let next = if p + 1 < n / 2 { P2(bp[p + 1]) } else { P2::ZERO };
+            let next = if p + 1 < n / 2 {
+                P2(bp[p + 1])
+            } else {
+                P2::ZERO
+            };
             let sw = |x: P2| (x, x.swap());
             let yp = rows[p].apply(sw(prev), sw(P2(bp[p])), sw(next));
             for l in 0..2 {

@@ -88,29 +88,259 @@ pub fn modes(model: &BeamModel, hub: Hub, count: usize) -> Result<Modes, String>
     Ok(md)
 }
 
+/// Above this many DOFs the dense reduction loses the low modes: the eigenvalues of
+/// L^-1 K L^-T carry an absolute error of about eps * omega_max^2, and omega_max grows like
+/// N^2, so at N ~ 500 that error exceeds omega_1^2. Larger models use subspace iteration.
+const DENSE_MAX_DOFS: usize = 300;
+
 fn unsigned_modes(model: &BeamModel, hub: Hub, count: usize) -> Result<Modes, String> {
+    let (n, skip) = match hub {
+        Hub::Clamped => (model.nb(), 0),
+        Hub::Free => (model.nb() + 1, 1),
+    };
+    let wanted = (count + skip).min(n);
+    if n > DENSE_MAX_DOFS && 3 * wanted + 8 < n {
+        return subspace_modes(model, hub, count);
+    }
     match hub {
         Hub::Clamped => {
-            let n = model.nb();
             generalized_eigen(&model.m_bb.to_dense(), &model.k_bb.to_dense(), n, 0, count)
         }
+        Hub::Free => generalized_eigen(
+            &model.full_mass_dense(),
+            &model.full_stiffness_dense(),
+            n,
+            1,
+            count,
+        ),
+    }
+}
+
+/// The lowest modes by subspace iteration (Bathe): X <- S^-1 M X with S = K + sigma M
+/// (banded, or the arrow matrix with the hub), then a Rayleigh-Ritz projection solved
+/// densely in the small subspace, until the wanted Ritz values stop changing. Each product
+/// and solve is O(N), and the low modes are found to relative accuracy near round-off,
+/// whatever omega_max is. The shift sigma = 1 (rad/s)^2 makes S positive definite for the
+/// free hub, whose K is singular (rigid-body mode).
+fn subspace_modes(model: &BeamModel, hub: Hub, count: usize) -> Result<Modes, String> {
+    let nb = model.nb();
+    let (n, skip, sigma) = match hub {
+        Hub::Clamped => (nb, 0, 0.0),
+        Hub::Free => (nb + 1, 1, 1.0),
+    };
+    let wanted = (count + skip).min(n);
+    let p = (2 * wanted).max(wanted + 8).min(n);
+    let s_bb = crate::band::SymBand::combine(1.0, &model.k_bb, sigma, &model.m_bb);
+    let block = s_bb.cholesky()?;
+    let arrow = match hub {
         Hub::Free => {
-            let n = model.nb() + 1;
-            generalized_eigen(
-                &model.full_mass_dense(),
-                &model.full_stiffness_dense(),
-                n,
-                1,
-                count,
-            )
+            let col: Vec<f64> = model.m_jb.iter().map(|x| sigma * x).collect();
+            Some(crate::band::ArrowSolver::new(
+                sigma * model.m_jj,
+                &col,
+                block.clone(),
+            )?)
+        }
+        Hub::Clamped => None,
+    };
+    // y = M x, y = K x and x <- S^-1 x on the configuration's DOFs (hub first when free)
+    let off = skip;
+    let mass = |x: &[f64], y: &mut [f64]| {
+        model.m_bb.mul_vec(&x[off..], &mut y[off..]);
+        if off == 1 {
+            y[0] = model.m_jj * x[0] + crate::band::dot(&model.m_jb, &x[1..]);
+            for (yi, mi) in y[1..].iter_mut().zip(&model.m_jb) {
+                *yi += mi * x[0];
+            }
+        }
+    };
+    let solve = |x: &mut [f64]| match &arrow {
+        Some(a) => {
+            let r0 = x[0];
+            x[0] = a.solve_in_place(r0, &mut x[1..]);
+        }
+        None => block.solve_in_place(x),
+    };
+    // deterministic pseudo-random start vectors (a 64-bit LCG)
+    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut random = move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut xs: Vec<Vec<f64>> = (0..p).map(|_| (0..n).map(|_| random()).collect()).collect();
+    let mut last: Vec<f64> = Vec::new();
+    let mut tmp = vec![0.0; n];
+    for _ in 0..500 {
+        // Z = M X, Y = S^-1 Z. K Y = Z - sigma M Y, so the projected stiffness follows from
+        // mass products only: Y^T K Y computed with K itself would cancel entries of size
+        // EI/le^3 down to omega^2 and lose all accuracy at large N.
+        let mut zs: Vec<Vec<f64>> = xs
+            .iter()
+            .map(|x| {
+                let mut z = vec![0.0; n];
+                mass(x, &mut z);
+                z
+            })
+            .collect();
+        let mut ys: Vec<Vec<f64>> = zs
+            .iter()
+            .map(|z| {
+                let mut y = z.clone();
+                solve(&mut y);
+                y
+            })
+            .collect();
+        // M-orthonormalise Y (Gram-Schmidt, twice), applying the same column operations to Z
+        // so that K Y = Z - sigma M Y still holds; this keeps the projected mass matrix well
+        // conditioned when all columns have turned towards mode 1
+        for j in 0..p {
+            for _ in 0..2 {
+                mass(&ys[j], &mut tmp);
+                for i in 0..j {
+                    let c = crate::band::dot(&ys[i], &tmp);
+                    let (yh, yt) = ys.split_at_mut(j);
+                    for (yj, yi) in yt[0].iter_mut().zip(&yh[i]) {
+                        *yj -= c * yi;
+                    }
+                    let (zh, zt) = zs.split_at_mut(j);
+                    for (zj, zi) in zt[0].iter_mut().zip(&zh[i]) {
+                        *zj -= c * zi;
+                    }
+                }
+            }
+            mass(&ys[j], &mut tmp);
+            let norm = crate::band::dot(&ys[j], &tmp).sqrt();
+            if !norm.is_finite() || norm == 0.0 {
+                return Err("subspace iteration: a basis vector vanished".into());
+            }
+            ys[j].iter_mut().for_each(|y| *y /= norm);
+            zs[j].iter_mut().for_each(|z| *z /= norm);
+        }
+        // projected matrices Mr = Y^T M Y, Kr = Y^T Z - sigma Mr
+        let mut kr = vec![0.0; p * p];
+        let mut mr = vec![0.0; p * p];
+        for j in 0..p {
+            mass(&ys[j], &mut tmp);
+            for i in 0..p {
+                mr[i * p + j] = crate::band::dot(&ys[i], &tmp);
+                kr[i * p + j] = crate::band::dot(&ys[i], &zs[j]);
+            }
+        }
+        for i in 0..p {
+            for j in 0..p {
+                kr[i * p + j] -= sigma * mr[i * p + j];
+            }
+        }
+        for i in 0..p {
+            for j in 0..i {
+                let (a, b) = (
+                    0.5 * (kr[i * p + j] + kr[j * p + i]),
+                    0.5 * (mr[i * p + j] + mr[j * p + i]),
+                );
+                kr[i * p + j] = a;
+                kr[j * p + i] = a;
+                mr[i * p + j] = b;
+                mr[j * p + i] = b;
+            }
+        }
+        let ritz = generalized_eigen(&mr, &kr, p, 0, p)?;
+        // X = Y Q (M-orthonormal Ritz vectors)
+        xs = (0..p)
+            .map(|c| {
+                let mut x = vec![0.0; n];
+                for (k, y) in ys.iter().enumerate() {
+                    let q = ritz.shapes[c][k];
+                    for (xi, yi) in x.iter_mut().zip(y) {
+                        *xi += q * yi;
+                    }
+                }
+                x
+            })
+            .collect();
+        let lam: Vec<f64> = ritz.omega[..wanted].iter().map(|w| w * w).collect();
+        let scale = lam.last().copied().unwrap_or(1.0).max(1e-300);
+        let done = last.len() == lam.len()
+            && lam
+                .iter()
+                .zip(&last)
+                .all(|(a, b)| (a - b).abs() <= 1e-12 * scale.max(a.abs()));
+        last = lam;
+        if done {
+            let omega = last[skip..].iter().map(|l| l.max(0.0).sqrt()).collect();
+            let shapes = xs.drain(..wanted).skip(skip).collect();
+            return Ok(Modes { omega, shapes });
         }
     }
+    Err("subspace iteration did not converge in 500 iterations".into())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::params::Params;
+
+    /// Subspace iteration against the dense path where the dense path is accurate: at N = 15
+    /// its eigenvalues carry an absolute error of about eps * omega_max^2 ~ 2e-6 (rad/s)^2,
+    /// i.e. ~3e-8 relative on omega_1^2 = 77 and less above, so 1e-7 relative on omega.
+    #[test]
+    fn subspace_iteration_matches_dense() {
+        let p = Params::default();
+        let model = BeamModel::new(&p);
+        for hub in [Hub::Clamped, Hub::Free] {
+            let dense = unsigned_modes(&model, hub, 4).unwrap();
+            let sub = subspace_modes(&model, hub, 4).unwrap();
+            for k in 0..4 {
+                let (a, b) = (dense.omega[k], sub.omega[k]);
+                assert!((a - b).abs() <= 1e-7 * a, "{hub:?} mode {k}: {a} {b}");
+            }
+        }
+        let sub = subspace_modes(&model, Hub::Clamped, 3).unwrap();
+        let mut mv = vec![0.0; model.nb()];
+        model.m_bb.mul_vec(&sub.shapes[0], &mut mv);
+        assert!((crate::band::dot(&sub.shapes[0], &mv) - 1.0).abs() < 1e-12);
+    }
+
+    /// At the largest meshes the low modes stay finite and close: the dense path returned
+    /// omega_1 = 0 (and the impact NaN) from N ~ 480 on. What remains is the round-off of the
+    /// assembled matrices themselves: K q for a smooth q cancels entries of size EI/le^3 down
+    /// to EI w'''', a relative loss of about eps N^4 (3.5e-3 at N = 2000), which bounds the
+    /// error of omega^2 whatever the eigensolver (the dense path at N = 100 serves as the
+    /// hub-free reference: its own error is ~eps omega_max^2 / omega_1^2 ~ 2e-6).
+    #[test]
+    fn large_meshes_keep_the_low_modes() {
+        for n_el in [500u32, 2000] {
+            let mut p = Params::default();
+            p.elements = n_el;
+            let model = BeamModel::new(&p);
+            // eps N^4 is an order-of-magnitude estimate of the round-off: allow 2x
+            let bound = 2.0 * f64::EPSILON * (n_el as f64).powi(4);
+            let md = modes(&model, Hub::Clamped, 3).unwrap();
+            for (w, exact) in md.omega.iter().zip([8.769871, 83.174564, 258.299557]) {
+                assert!(
+                    (w - exact).abs() <= bound * exact + 1e-6,
+                    "N = {n_el}: {w} vs {exact}"
+                );
+            }
+            // hub free (J_H = 2e-3): against the dense path at N = 100
+            let free = modes(&model, Hub::Free, 1).unwrap();
+            let mut p100 = Params::default();
+            p100.elements = 100;
+            let dense = unsigned_modes(&BeamModel::new(&p100), Hub::Free, 1).unwrap();
+            let (w, exact) = (free.omega[0], dense.omega[0]);
+            assert!(
+                (w - exact).abs() <= bound * exact + 1e-6,
+                "N = {n_el}: {w} vs {exact}"
+            );
+        }
+        // and the simulator runs there
+        let mut p = Params::default();
+        p.elements = 2000;
+        let mut sim = crate::Simulator::new(p).unwrap();
+        sim.advance(1e-3, 0.0).unwrap();
+        assert!(sim.outputs().tip_deflection.is_finite());
+    }
 
     #[test]
     fn modes_are_mass_normalised_and_orthogonal() {

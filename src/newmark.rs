@@ -350,6 +350,120 @@ pub fn split_interval(h: f64, dt: f64) -> (u64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::band::{ArrowSolver, dot};
+    use crate::params::Params;
+
+    /// A model with Rayleigh damping, a state with every DOF excited.
+    fn setup(elements: u32) -> (BeamModel, Vec<f64>, Vec<f64>, Vec<f64>) {
+        let p = Params {
+            elements,
+            ..Params::default()
+        };
+        let mut model = BeamModel::new(&p);
+        model.set_rayleigh(8.77, 83.17, 0.001, 0.003);
+        let nb = model.nb();
+        let f = |k: f64| {
+            (0..nb)
+                .map(|i| (k * (i as f64 + 1.0)).sin())
+                .collect::<Vec<_>>()
+        };
+        (
+            model,
+            f(0.3).iter().map(|x| 1e-3 * x).collect(),
+            f(0.7),
+            f(1.1),
+        )
+    }
+
+    /// The unfused step, written plainly with the band matrices and the arrow solver:
+    /// returns (q, v, a, x_theta, vbar^T C vbar, M_JB a).
+    fn plain_step(
+        nm: &Newmark,
+        model: &BeamModel,
+        dt: f64,
+        hub: Option<f64>,
+        q0: &[f64],
+        v0: &[f64],
+        a0: &[f64],
+    ) -> (Vec<f64>, Vec<f64>, Vec<f64>, f64, f64, f64) {
+        let (mut q, mut v) = (q0.to_vec(), v0.to_vec());
+        nm.predict(dt, &mut q, &mut v, a0);
+        let nb = q.len();
+        let (mut kq, mut cv) = (vec![0.0; nb], vec![0.0; nb]);
+        model.k_bb.mul_vec(&q, &mut kq);
+        let c = model.c_bb();
+        c.mul_vec(&v, &mut cv);
+        let mut r: Vec<f64> = (0..nb).map(|i| -kq[i] - cv[i]).collect();
+        let s_bb = nm.effective(&model.m_bb, &model.k_bb, model.b1, model.b2, dt);
+        let arrow = ArrowSolver::new(
+            model.m_jj + nm.gamma * dt * model.fv,
+            &model.m_jb,
+            s_bb.cholesky().unwrap(),
+        )
+        .unwrap();
+        let x_theta = match hub {
+            None => {
+                arrow.block.solve_in_place(&mut r);
+                0.0
+            }
+            Some(rt) => arrow.solve_in_place(rt, &mut r),
+        };
+        nm.correct(dt, &mut q, &mut v, &r);
+        let vbar: Vec<f64> = (0..nb).map(|i| 0.5 * (v0[i] + v[i])).collect();
+        let power = c.quad(&vbar);
+        let mja = dot(&model.m_jb, &r);
+        (q, v, r, x_theta, power, mja)
+    }
+
+    fn close(a: &[f64], b: &[f64], tol: f64) {
+        let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for (i, (x, y)) in a.iter().zip(b).enumerate() {
+            assert!(
+                (x - y).abs() <= tol * scale,
+                "{i}: {x} vs {y} (scale {scale})"
+            );
+        }
+    }
+
+    #[test]
+    fn fused_step_matches_the_plain_step() {
+        let nm = Newmark {
+            gamma: 0.5,
+            beta: 0.25,
+        };
+        for elements in [1, 2, 15, 60] {
+            let (model, q0, v0, a0) = setup(elements);
+            let dt = 1e-4;
+            let mat = StepMatrix::new(&nm, &model, dt).unwrap();
+            for hub in [None, Some(0.3)] {
+                let (q1, v1, a1, xt1, pw1, mja1) = plain_step(&nm, &model, dt, hub, &q0, &v0, &a0);
+                let (mut q, mut v, mut a) = (q0.clone(), v0.clone(), a0.clone());
+                let mut vo = vec![0.0; q.len()];
+                let (xt, sums) = nm.fused_step(dt, &mat, hub, &mut q, &mut v, &mut a, &mut vo);
+                // round-off of two different (backward-stable) solves of the same system
+                close(&a, &a1, 1e-11);
+                close(&q, &q1, 1e-13);
+                close(&v, &v1, 1e-13);
+                assert_eq!(vo, v0);
+                assert!(
+                    (xt - xt1).abs() <= 1e-11 * xt1.abs().max(1e-300),
+                    "{xt} {xt1}"
+                );
+                assert!((sums.damping_power - pw1).abs() <= 1e-12 * pw1.abs());
+                let mscale: f64 = model.m_jb.iter().zip(&a1).map(|(m, x)| (m * x).abs()).sum();
+                assert!((sums.m_jb_a - mja1).abs() <= 1e-11 * mscale);
+                if hub.is_none() {
+                    assert_eq!(xt, 0.0);
+                }
+                // the portable build gives the same bits as the dispatched one
+                let (mut q2, mut v2, mut a2) = (q0.clone(), v0.clone(), a0.clone());
+                let (xt2, sums2) =
+                    nm.fused_step_portable(dt, &mat, hub, &mut q2, &mut v2, &mut a2, &mut vo);
+                assert_eq!((q2, v2, a2), (q, v, a));
+                assert_eq!((xt2.to_bits(), sums2), (xt.to_bits(), sums));
+            }
+        }
+    }
 
     #[test]
     fn split_lands_on_the_interval() {

@@ -674,15 +674,8 @@ impl Simulator {
             s.coulomb = self.friction.coulomb(w_old, s.slip_dir);
             Some(s.hub_torque + s.coulomb - model.fv * s.theta_dot)
         };
-        let (x_theta, sums) = nm.fused_step(
-            dt,
-            mat,
-            hub,
-            &mut s.q,
-            &mut s.v,
-            &mut s.a,
-            &mut self.v_old,
-        );
+        let (x_theta, sums) =
+            nm.fused_step(dt, mat, hub, &mut s.q, &mut s.v, &mut s.a, &mut self.v_old);
         // energy bookkeeping with step averages: vbar^T C vbar from the backward sweep
         let mut diss = sums.damping_power;
         if !s.stuck {

@@ -230,6 +230,8 @@ fn cmd_impact(v0: Option<f64>, p: &ParamArgs, json: bool) -> Result<(), String> 
             "sphere_energy_loss_J": im.sphere_energy_loss,
             "modal_coordinates": im.modal.iter().map(|m| m.0).collect::<Vec<_>>(),
             "modal_rates": im.modal.iter().map(|m| m.1).collect::<Vec<_>>(),
+            "q_b": im.q_b,
+            "v_b": im.v_b,
         });
         println!(
             "{}",

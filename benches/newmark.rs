@@ -1,0 +1,116 @@
+//! Internal Newmark steps per second, hub stuck and hub slipping, for N = 15, 60, 240 and 960
+//! elements (`cargo bench --bench newmark`). Criterion's "thrpt" is steps/s: one iteration
+//! is one `Simulator::advance` over 100 internal steps of 1e-4 s (the per-call overhead of
+//! `advance` is thus included once per 100 steps).
+//!
+//! - stuck: static friction limits +-1e6 N m, the hub never breaks away (the clamped beam);
+//! - slipping: static and dynamic Coulomb friction 0 and stick thresholds 0, the hub breaks
+//!   away at t = 0 and never sticks again (the full 2N + 1 DOF system, viscous Fv kept).
+//!
+//! Both start from the paper's impact (v0 = -1.95 m/s). Where the impact state is not finite
+//! (the dense clamped-mode solve in `modes` loses accuracy for large N, see bench/RESULTS.md),
+//! they start from a static tip deflection of 0.1 mm instead; the cost of a step does not
+//! depend on the values.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use flexarm::{Params, Simulator};
+use std::hint::black_box;
+use std::time::Duration;
+
+/// Internal steps per benchmark iteration.
+const STEPS: u64 = 100;
+
+/// The two configurations.
+#[derive(Clone, Copy)]
+enum Config {
+    Stuck,
+    Slipping,
+}
+
+impl Config {
+    fn name(self) -> &'static str {
+        match self {
+            Config::Stuck => "stuck",
+            Config::Slipping => "slipping",
+        }
+    }
+
+    fn params(self, elements: u32) -> Params {
+        let p = Params {
+            elements,
+            ..Params::default()
+        };
+        match self {
+            Config::Stuck => Params {
+                static_friction_pos: 1e6,
+                static_friction_neg: -1e6,
+                ..p
+            },
+            Config::Slipping => Params {
+                static_friction_pos: 0.0,
+                static_friction_neg: 0.0,
+                dynamic_friction_pos: 0.0,
+                dynamic_friction_neg: 0.0,
+                stick_kinetic_energy: 0.0,
+                stick_hub_speed: 0.0,
+                ..p
+            },
+        }
+    }
+}
+
+/// A simulator in the given configuration, with a finite state.
+fn simulator(config: Config, elements: u32) -> Simulator {
+    let mut sim = Simulator::new(config.params(elements)).expect("valid parameters");
+    if !sim.state().q.iter().all(|x| x.is_finite()) {
+        let model = sim.model();
+        let mut q = vec![0.0; model.nb()];
+        q[model.tip()] = 1.0;
+        model
+            .k_bb
+            .cholesky()
+            .expect("K_BB is positive definite")
+            .solve_in_place(&mut q);
+        let scale = 1e-4 / q[model.tip()];
+        q.iter_mut().for_each(|x| *x *= scale);
+        let mut s = sim.state().clone();
+        s.v = vec![0.0; q.len()];
+        s.a = vec![0.0; q.len()];
+        s.q = q;
+        sim.set_state(s).expect("finite state");
+    }
+    // warm up: leaves the start transient, breaks away (slipping) and fills the factor cache
+    sim.advance(1e-2, 0.0).expect("advance");
+    let stuck = sim.outputs().stuck;
+    assert_eq!(stuck, matches!(config, Config::Stuck), "configuration");
+    sim
+}
+
+fn steps(c: &mut Criterion) {
+    let mut group = c.benchmark_group("newmark_steps");
+    group
+        .throughput(Throughput::Elements(STEPS))
+        .sample_size(20)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    for config in [Config::Stuck, Config::Slipping] {
+        for elements in [15u32, 60, 240, 960] {
+            let mut sim = simulator(config, elements);
+            let h = STEPS as f64 * sim.params().internal_step;
+            group.bench_function(BenchmarkId::new(config.name(), elements), |b| {
+                b.iter(|| {
+                    sim.advance(black_box(h), 0.0).expect("advance");
+                })
+            });
+            assert_eq!(
+                sim.outputs().stuck,
+                matches!(config, Config::Stuck),
+                "the configuration held during the benchmark"
+            );
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, steps);
+criterion_main!(benches);

@@ -1,0 +1,143 @@
+//! The time stepping does not allocate: a counting global allocator (this test binary only)
+//! sees no allocation in `Simulator::advance` once the factor cache is warm, in the stuck and
+//! the slipping configuration, with a changing hub torque and with a communication step that
+//! is not a multiple of the internal step. Allocations happen only at events: a stick/slip
+//! transition appends to the transition log (amortised growth of a Vec).
+
+use flexarm::{Params, Simulator};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+/// Counts allocations made by the current thread (tests run on several threads).
+struct Counting;
+
+thread_local! {
+    static ALLOCS: Cell<u64> = const { Cell::new(0) };
+}
+
+// SAFETY: forwards to the system allocator; the counter is a const-initialised thread-local
+// without destructor, which does not allocate.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCS.with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCS.with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by `f` on this thread.
+fn allocations(f: impl FnOnce()) -> u64 {
+    let before = ALLOCS.with(|c| c.get());
+    f();
+    ALLOCS.with(|c| c.get()) - before
+}
+
+fn stuck() -> Params {
+    Params {
+        static_friction_pos: 1e6,
+        static_friction_neg: -1e6,
+        ..Params::default()
+    }
+}
+
+fn slipping() -> Params {
+    Params {
+        static_friction_pos: 0.0,
+        static_friction_neg: 0.0,
+        dynamic_friction_pos: 0.0,
+        dynamic_friction_neg: 0.0,
+        stick_kinetic_energy: 0.0,
+        stick_hub_speed: 0.0,
+        ..Params::default()
+    }
+}
+
+#[test]
+fn counting_allocator_counts() {
+    assert_eq!(allocations(|| drop(vec![1u8; 10])), 1);
+}
+
+#[test]
+fn stuck_steps_do_not_allocate() {
+    let mut sim = Simulator::new(stuck()).unwrap();
+    sim.advance(1e-3, 0.0).unwrap();
+    let n = allocations(|| {
+        for _ in 0..1000 {
+            sim.advance(1e-3, 0.0).unwrap();
+        }
+    });
+    assert!(sim.outputs().stuck);
+    assert_eq!(sim.state().steps, 10_010);
+    assert_eq!(n, 0, "allocations in 1000 advance calls (10^4 steps)");
+}
+
+#[test]
+fn slipping_steps_with_varying_torque_do_not_allocate() {
+    let mut sim = Simulator::new(slipping()).unwrap();
+    assert!(!sim.outputs().stuck);
+    sim.advance(1e-3, 0.0).unwrap();
+    let n = allocations(|| {
+        for k in 0..1000 {
+            // a new torque every call: consistent accelerations, no factorisation
+            sim.advance(1e-3, 0.01 * (k as f64 * 0.01).sin()).unwrap();
+        }
+    });
+    assert!(!sim.outputs().stuck);
+    assert_eq!(sim.transitions().len(), 1);
+    assert_eq!(n, 0, "allocations in 1000 advance calls (10^4 steps)");
+}
+
+#[test]
+fn partial_internal_steps_do_not_allocate_once_factored() {
+    let mut sim = Simulator::new(stuck()).unwrap();
+    // 2.5e-4 = 2 steps of 1e-4 and one of 0.5e-4: the second size is factored once
+    sim.advance(2.5e-4, 0.0).unwrap();
+    let n = allocations(|| {
+        for _ in 0..1000 {
+            sim.advance(2.5e-4, 0.0).unwrap();
+        }
+    });
+    assert_eq!(n, 0);
+}
+
+#[test]
+fn only_transitions_allocate() {
+    // the paper case, then a hub torque alternating at 2 Hz that makes the hub stick and slip
+    let mut sim = Simulator::new(Params::default()).unwrap();
+    sim.advance(1e-3, 0.0).unwrap();
+    let t0 = sim.transitions().len() as u64;
+    let n = allocations(|| {
+        for k in 0..8000 {
+            let tau = if k < 4000 {
+                0.0
+            } else {
+                0.08 * (2.0 * std::f64::consts::PI * 2.0 * k as f64 * 1e-3).sin()
+            };
+            sim.advance(1e-3, tau).unwrap();
+        }
+    });
+    let events = sim.transitions().len() as u64;
+    println!(
+        "8 s: {} transitions ({t0} before counting), {n} allocations",
+        events
+    );
+    assert!(events > t0 + 4, "the torque must cause transitions");
+    // each growth of the log (doubling from 0 to `events`) reallocates it once in the state
+    // and once in the backup copy `advance` keeps
+    let growths = 64 - events.leading_zeros() as u64 + 1;
+    assert!(n <= 2 * growths, "{n} allocations for {events} transitions");
+}

@@ -7,7 +7,9 @@ fn readme_tables_are_current() {
         .expect("README.md");
     let begin = "<!-- tables:begin -->\n";
     let start = readme.find(begin).expect("tables:begin marker") + begin.len();
-    let end = readme.find("<!-- tables:end -->").expect("tables:end marker");
+    let end = readme
+        .find("<!-- tables:end -->")
+        .expect("tables:end marker");
     assert_eq!(
         &readme[start..end],
         flexarm::variables::markdown_tables(),

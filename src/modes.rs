@@ -311,8 +311,10 @@ mod tests {
     #[test]
     fn large_meshes_keep_the_low_modes() {
         for n_el in [500u32, 2000] {
-            let mut p = Params::default();
-            p.elements = n_el;
+            let p = Params {
+                elements: n_el,
+                ..Params::default()
+            };
             let model = BeamModel::new(&p);
             // eps N^4 is an order-of-magnitude estimate of the round-off: allow 2x
             let bound = 2.0 * f64::EPSILON * (n_el as f64).powi(4);
@@ -325,8 +327,10 @@ mod tests {
             }
             // hub free (J_H = 2e-3): against the dense path at N = 100
             let free = modes(&model, Hub::Free, 1).unwrap();
-            let mut p100 = Params::default();
-            p100.elements = 100;
+            let p100 = Params {
+                elements: 100,
+                ..Params::default()
+            };
             let dense = unsigned_modes(&BeamModel::new(&p100), Hub::Free, 1).unwrap();
             let (w, exact) = (free.omega[0], dense.omega[0]);
             assert!(
@@ -335,8 +339,10 @@ mod tests {
             );
         }
         // and the simulator runs there
-        let mut p = Params::default();
-        p.elements = 2000;
+        let p = Params {
+            elements: 2000,
+            ..Params::default()
+        };
         let mut sim = crate::Simulator::new(p).unwrap();
         sim.advance(1e-3, 0.0).unwrap();
         assert!(sim.outputs().tip_deflection.is_finite());

@@ -23,8 +23,10 @@ const QUIET: Inputs = Inputs {
 #[test]
 fn triggered_impact_at_zero_is_the_initial_condition_case() {
     let mut a = Simulator::new(Params::default()).unwrap();
-    let mut p = Params::default();
-    p.impact_velocity = 0.0;
+    let p = Params {
+        impact_velocity: 0.0,
+        ..Params::default()
+    };
     let mut b = Simulator::new(p).unwrap();
     assert_eq!(b.outputs().mechanical_energy, 0.0);
     b.advance_inputs(1e-3, &trigger(-1.95)).unwrap();
@@ -53,8 +55,8 @@ fn triggered_impact_at_zero_is_the_initial_condition_case() {
     assert_eq!(ob.impact_energy, a.initial_energy());
 }
 
-/// Bookkeeping with two impacts, friction, damping and a motor torque: mechanical + dissipated
-/// - motor work - impact energy stays at the initial energy. Each term is accumulated
+/// Bookkeeping with two impacts, friction, damping and a motor torque: the sum mechanical +
+/// dissipated - motor work - impact energy stays at the initial energy. Each term is accumulated
 /// independently (dt vbar^T C vbar, Coulomb and motor power with step averages, the energy
 /// jump at each impact), and the average-acceleration identity makes their balance exact, so
 /// only round-off remains: ~1e5 steps of relative eps ~1e-16 on energies ~0.3 J, bounded here

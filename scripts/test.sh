@@ -18,3 +18,5 @@ if [ -d tests/python ]; then
     echo "== pytest tests/python"
     .venv/bin/python -m pytest -q tests/python
 fi
+echo "== fault injection: a panic in any FMI function is fmi2Error, not an abort"
+bash scripts/fault_injection.sh

@@ -32,6 +32,15 @@ pub fn write_fmu(out: &Path, so: &Path) -> Result<(), String> {
     if !binary.starts_with(b"\x7fELF") {
         return Err(format!("{} is not an ELF shared library", so.display()));
     }
+    let fault = fault_injection_symbol();
+    if contains(&binary, &fault) {
+        return Err(format!(
+            "{} was built with the test-only cargo feature `fault-injection` (it exports {}); \
+             build the FMU binary without it",
+            so.display(),
+            String::from_utf8_lossy(&fault)
+        ));
+    }
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
@@ -42,6 +51,16 @@ pub fn write_fmu(out: &Path, so: &Path) -> Result<(), String> {
         let _ = std::fs::remove_file(&tmp);
     }
     result
+}
+
+/// The symbol only a `fault-injection` build exports (see `crate::fmi2::functions`), put
+/// together at run time so that no library carries the name as one piece of data.
+fn fault_injection_symbol() -> Vec<u8> {
+    [&b"flexarm_"[..], b"inject", b"_panic\0"].concat()
+}
+
+fn contains(haystack: &[u8], needle: &[u8]) -> bool {
+    haystack.windows(needle.len()).any(|w| w == needle)
 }
 
 fn write_zip(path: &Path, binary: &[u8]) -> Result<(), String> {
@@ -170,6 +189,14 @@ mod tests {
         let out = dir.join("x.fmu");
         assert!(write_fmu(&out, &so).unwrap_err().contains("ELF"));
         assert!(write_fmu(&out, &dir.join("missing.so")).is_err());
+        let mut faulty = b"\x7fELF....".to_vec();
+        faulty.extend_from_slice(&fault_injection_symbol());
+        std::fs::write(&so, &faulty).unwrap();
+        assert!(
+            write_fmu(&out, &so)
+                .unwrap_err()
+                .contains("fault-injection")
+        );
         assert!(!out.exists());
         let _ = std::fs::remove_dir_all(&dir);
     }

@@ -14,6 +14,7 @@ use std::sync::{Mutex, OnceLock};
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
+const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 
 /// Every function a Co-Simulation FMU must export.
 const FUNCTIONS: [&str; 34] = [
@@ -498,7 +499,8 @@ fn fmu_state_and_serialization_continue_bit_identically() {
     assert_eq!(other.set_state(restored), OK);
     assert_eq!(run(&other, t_saved), first);
 
-    // corrupted, truncated and foreign bytes are rejected; the instance is unchanged
+    // corrupted, truncated and foreign bytes are rejected with fmi2Error, which puts the
+    // instance into the error state; its data are unchanged and fmi2SetFMUstate recovers
     assert_eq!(other.set_state(restored), OK);
     let before = other.outputs();
     let mut flipped = bytes.clone();
@@ -520,6 +522,8 @@ fn fmu_state_and_serialization_continue_bit_identically() {
         Err(ERROR)
     );
     assert_eq!(other.outputs(), before);
+    assert_eq!(other.do_step(t_saved, 1e-3), ERROR, "the error state");
+    assert_eq!(other.set_state(restored), OK);
     assert_eq!(run(&other, t_saved), first);
 
     // a too small buffer is an error, not an overflow
@@ -544,8 +548,11 @@ fn state_from_initialization_mode_restores_initialization_mode() {
     assert_eq!(inst.exit_init(), OK);
     assert_eq!(inst.do_step(0.0, 0.1), OK);
     assert_eq!(inst.set_state(s), OK);
-    // back in initialization mode: parameters settable, doStep not allowed
+    // back in initialization mode: parameters settable, doStep not allowed (an illegal call
+    // sequence is an fmi2Error: the error state, left again with fmi2SetFMUstate)
     assert_eq!(inst.do_step(0.0, 0.1), ERROR);
+    assert_eq!(inst.exit_init(), ERROR, "the error state");
+    assert_eq!(inst.set_state(s), OK);
     assert_eq!(inst.get_real(&[vr("zeta1")]).unwrap(), vec![0.002]);
     assert_eq!(inst.exit_init(), OK);
     let sim = Simulator::new(Params {
@@ -612,41 +619,55 @@ fn two_instances_run_side_by_side_and_in_threads() {
 }
 
 #[test]
-fn wrong_call_order_is_an_error_and_changes_nothing() {
+fn wrong_call_order_is_an_error_and_reset_recovers() {
     let inst = instantiate(false);
-    assert_eq!(inst.do_step(0.0, 1e-3), ERROR);
-    assert!(inst.logged("fmi2DoStep: Illegal call sequence"));
-    assert_eq!(
-        inst.get_real(&[vr("hub_angle")]),
-        Err(ERROR),
-        "no GetReal when instantiated"
-    );
-    assert!(inst.logged("fmi2GetReal: Illegal call sequence"));
-    assert_eq!(inst.exit_init(), ERROR);
-    assert!(inst.logged("fmi2ExitInitializationMode: Illegal call sequence"));
-    assert_eq!(unsafe { fmu().fmi2Terminate(inst.c) }, ERROR);
-    assert_eq!(unsafe { fmu().fmi2CancelStep(inst.c) }, ERROR);
-    assert!(inst.logged("fmi2CancelStep: Illegal call sequence"));
+    // every illegal call is an fmi2Error naming the function, and puts the instance into
+    // the error state (FMI 2.0 section 2.1.3), from which fmi2Reset recovers
+    let illegal: [(&str, &dyn Fn() -> fmi2Status); 5] = [
+        ("fmi2DoStep", &|| inst.do_step(0.0, 1e-3)),
+        ("fmi2GetReal", &|| {
+            inst.get_real(&[vr("hub_angle")]).err().unwrap_or(OK)
+        }),
+        ("fmi2ExitInitializationMode", &|| inst.exit_init()),
+        ("fmi2Terminate", &|| unsafe { fmu().fmi2Terminate(inst.c) }),
+        ("fmi2CancelStep", &|| unsafe {
+            fmu().fmi2CancelStep(inst.c)
+        }),
+    ];
+    for (name, call) in illegal {
+        assert_eq!(call(), ERROR, "{name} when instantiated");
+        assert!(
+            inst.logged(&format!("{name}: Illegal call sequence")),
+            "{name}"
+        );
+        // the error state: setting and stepping are refused, getters work
+        assert_eq!(inst.set_real(&[vr("L")], &[0.5]), ERROR);
+        assert!(inst.logged("fmi2SetReal: Illegal call sequence: not allowed in state Error"));
+        assert_eq!(inst.get_real(&[vr("L")]).unwrap(), vec![0.7652]);
+        assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
+    }
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(
         inst.setup(0.0, None),
         ERROR,
         "SetupExperiment only when instantiated"
     );
+    assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
+    inst.start(0.0);
     assert_eq!(inst.enter_init(), ERROR);
-    assert_eq!(inst.exit_init(), OK);
-    assert_eq!(
-        inst.do_step(0.0, 1e-3),
-        OK,
-        "the errors left the instance usable"
-    );
+    assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
+    inst.start(0.0);
+    assert_eq!(inst.do_step(0.0, 1e-3), OK);
     assert_eq!(unsafe { fmu().fmi2Terminate(inst.c) }, OK);
-    assert_eq!(inst.do_step(1e-3, 1e-3), ERROR);
-    assert!(inst.logged("Illegal call sequence"));
-    assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[0.1]), ERROR);
     assert!(
         inst.get_real(&[vr("hub_angle")]).is_ok(),
         "outputs readable after terminate"
+    );
+    assert_eq!(inst.do_step(1e-3, 1e-3), ERROR);
+    assert!(inst.logged("Illegal call sequence"));
+    assert!(
+        inst.get_real(&[vr("hub_angle")]).is_ok(),
+        "outputs readable in the error state"
     );
     // reset: back to instantiated with default parameters
     assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
@@ -665,46 +686,66 @@ fn wrong_call_order_is_an_error_and_changes_nothing() {
 }
 
 #[test]
-fn bad_values_are_rejected_and_change_nothing() {
+fn bad_values_are_discarded_and_change_nothing() {
     let inst = instantiate(false);
     let l = vr("L");
+    // a value outside its range is discarded (fmi2Discard): nothing is set, the instance
+    // stays usable
     for bad in [f64::NAN, -1.0, 0.0, f64::INFINITY] {
-        assert_eq!(inst.set_real(&[l], &[bad]), ERROR, "L = {bad}");
+        assert_eq!(inst.set_real(&[l], &[bad]), DISCARD, "L = {bad}");
     }
     assert!(inst.logged("parameter L"));
     // a batch with one bad value changes nothing
-    assert_eq!(inst.set_real(&[vr("E"), vr("zeta1")], &[7e10, 1.5]), ERROR);
-    assert_eq!(inst.set_int(&[vr("elements")], &[0]), ERROR);
-    assert_eq!(inst.set_int(&[vr("elements")], &[-3]), ERROR);
     assert_eq!(
-        inst.set_real(&[vr("elements")], &[8.0]),
-        ERROR,
-        "Integer through SetReal"
+        inst.set_real(&[vr("E"), vr("zeta1")], &[7e10, 1.5]),
+        DISCARD
     );
-    assert_eq!(inst.set_real(&[9999], &[1.0]), ERROR);
-    assert_eq!(
-        inst.set_real(&[vr("hub_angle")], &[1.0]),
-        ERROR,
-        "outputs cannot be set"
-    );
-    assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[f64::NAN]), ERROR);
+    assert_eq!(inst.set_int(&[vr("elements")], &[0]), DISCARD);
+    assert_eq!(inst.set_int(&[vr("elements")], &[-3]), DISCARD);
+    assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[f64::NAN]), DISCARD);
+    assert_eq!(inst.setup(0.0, None), OK, "still instantiated");
+    // the wrong variable (type, causality, unknown) is a master error: fmi2Error, the error
+    // state, fmi2Reset recovers
     let one = [1i32];
-    let st = unsafe { fmu().fmi2SetBoolean(inst.c, [vr("stuck")].as_ptr(), 1, one.as_ptr()) };
-    assert_eq!(st, ERROR);
-    assert_eq!(
-        unsafe { fmu().fmi2SetReal(inst.c, ptr::null(), 2, ptr::null()) },
-        ERROR
-    );
+    let errors: [(&str, &dyn Fn() -> fmi2Status); 5] = [
+        ("Integer through SetReal", &|| {
+            inst.set_real(&[vr("elements")], &[8.0])
+        }),
+        ("unknown value reference", &|| {
+            inst.set_real(&[9999], &[1.0])
+        }),
+        ("an output", &|| inst.set_real(&[vr("hub_angle")], &[1.0])),
+        ("a Boolean output", &|| unsafe {
+            fmu().fmi2SetBoolean(inst.c, [vr("stuck")].as_ptr(), 1, one.as_ptr())
+        }),
+        ("NULL arrays", &|| unsafe {
+            fmu().fmi2SetReal(inst.c, ptr::null(), 2, ptr::null())
+        }),
+    ];
+    for (what, call) in errors {
+        assert_eq!(call(), ERROR, "{what}");
+        assert_eq!(
+            inst.set_real(&[l], &[0.5]),
+            ERROR,
+            "{what}: the error state"
+        );
+        assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
+    }
     // combined conditions fail at fmi2ExitInitializationMode, naming the parameter
     assert_eq!(inst.set_int(&[vr("impact_modes")], &[31]), OK);
     assert_eq!(inst.enter_init(), OK);
+    let init = inst.get_state();
     // reading outputs needs a simulator: the same error
     assert_eq!(inst.get_real(&[vr("hub_angle")]), Err(ERROR));
-    inst.clear_log();
+    assert!(inst.logged("impact_modes"));
+    assert_eq!(inst.set_state(init), OK);
     assert_eq!(inst.exit_init(), ERROR);
     assert!(inst.logged("impact_modes"));
+    // fmi2SetFMUstate back to initialization mode recovers
+    assert_eq!(inst.set_state(init), OK);
     assert_eq!(inst.set_int(&[vr("impact_modes")], &[3]), OK);
     assert_eq!(inst.exit_init(), OK);
+    inst.free_state(init);
     let sim0 = Simulator::new(Params::default()).unwrap();
     assert_eq!(
         inst.outputs(),
@@ -712,30 +753,39 @@ fn bad_values_are_rejected_and_change_nothing() {
         "all rejected values left no trace"
     );
 
-    // in step mode: fixed parameters are rejected, tunable ones go to the simulator
-    assert_eq!(inst.set_real(&[l], &[0.5]), ERROR);
-    assert!(inst.logged("fixed"));
-    assert_eq!(inst.set_real(&[vr("static_friction_pos")], &[-0.1]), ERROR);
+    // in step mode: a bad tunable value is discarded, a valid one goes to the simulator
+    assert_eq!(
+        inst.set_real(&[vr("static_friction_pos")], &[-0.1]),
+        DISCARD
+    );
     assert_eq!(inst.set_real(&[vr("static_friction_pos")], &[0.03]), OK);
     let mut sim = Simulator::new(Params::default()).unwrap();
     sim.set_tunable("static_friction_pos", 0.03).unwrap();
     assert_eq!(inst.do_step(0.0, 0.05), OK);
     sim.advance(0.05, 0.0).unwrap();
     assert_eq!(inst.outputs(), library_outputs(&sim));
+    let stepping = inst.get_state();
+    // a fixed parameter is refused: fmi2Error and the error state
+    assert_eq!(inst.set_real(&[l], &[0.5]), ERROR);
+    assert!(inst.logged("fixed"));
+    assert_eq!(inst.set_state(stepping), OK);
 
-    // step arguments
+    // step arguments: fmi2Error, the error state, fmi2SetFMUstate recovers
     let before = inst.outputs();
-    assert_eq!(
-        inst.do_step(0.04, 1e-3),
-        ERROR,
-        "communication point mismatch"
-    );
-    assert!(inst.logged("does not match"));
-    assert_eq!(inst.do_step(0.05, 0.0), ERROR);
-    assert_eq!(inst.do_step(0.05, -1e-3), ERROR);
-    assert_eq!(inst.do_step(0.05, f64::NAN), ERROR);
-    assert_eq!(inst.do_step(f64::NAN, 1e-3), ERROR);
-    assert_eq!(inst.outputs(), before);
+    for (t, h, text) in [
+        (0.04, 1e-3, "does not match"),
+        (0.05, 0.0, "communicationStepSize"),
+        (0.05, -1e-3, "communicationStepSize"),
+        (0.05, f64::NAN, "communicationStepSize"),
+        (f64::NAN, 1e-3, "currentCommunicationPoint"),
+    ] {
+        assert_eq!(inst.do_step(t, h), ERROR, "t = {t}, h = {h}");
+        assert!(inst.logged(text), "{text}");
+        assert_eq!(inst.outputs(), before);
+        assert_eq!(inst.do_step(0.05, 1e-3), ERROR, "the error state");
+        assert_eq!(inst.set_state(stepping), OK);
+    }
+    inst.free_state(stepping);
     assert_eq!(
         inst.do_step(0.05 + 1e-12, 1e-3),
         OK,
@@ -811,8 +861,14 @@ fn instantiate_checks_its_arguments() {
 
 #[test]
 fn unsupported_functions_say_so() {
-    let inst = instantiate(false);
-    inst.start(0.0);
+    // each unsupported call is an fmi2Error and puts the instance into the error state, so
+    // every check starts from a fresh, initialized instance
+    let started = || {
+        let inst = instantiate(false);
+        inst.start(0.0);
+        inst
+    };
+    let inst = started();
     let (vu, vk, dv) = ([vr("hub_angle")], [VR_HUB_TORQUE], [1.0]);
     let mut out = [0.0];
     let st = unsafe {
@@ -828,15 +884,18 @@ fn unsupported_functions_say_so() {
     };
     assert_eq!(st, ERROR);
     assert!(inst.logged("providesDirectionalDerivative"));
+    let inst = started();
     let order = [1];
     let st = unsafe {
         fmu().fmi2SetRealInputDerivatives(inst.c, vk.as_ptr(), 1, order.as_ptr(), dv.as_ptr())
     };
     assert_eq!(st, ERROR);
+    let inst = started();
     let st = unsafe {
         fmu().fmi2GetRealOutputDerivatives(inst.c, vu.as_ptr(), 1, order.as_ptr(), out.as_mut_ptr())
     };
     assert_eq!(st, ERROR);
+    let inst = started();
     let mut status = OK;
     let st = unsafe { fmu().fmi2GetStatus(inst.c, fmi2StatusKind_fmi2DoStepStatus, &mut status) };
     assert_eq!(st, DISCARD);
@@ -852,6 +911,7 @@ fn unsupported_functions_say_so() {
     let st = unsafe { fmu().fmi2GetBooleanStatus(inst.c, fmi2StatusKind_fmi2Terminated, &mut b) };
     assert_eq!((st, b), (OK, 0));
     // no String variables
+    let inst = started();
     let mut sv: [fmi2String; 1] = [ptr::null()];
     let st = unsafe { fmu().fmi2GetString(inst.c, vu.as_ptr(), 1, sv.as_mut_ptr()) };
     assert_eq!(st, ERROR);
@@ -871,6 +931,11 @@ fn debug_logging_follows_the_categories() {
     );
     assert_eq!(logs.len(), 1);
     inst.clear_log();
+    assert_eq!(
+        unsafe { fmu().fmi2Reset(inst.c) },
+        OK,
+        "out of the error state"
+    );
     inst.start(0.0);
     assert!(
         inst.logs().is_empty(),
@@ -880,19 +945,23 @@ fn debug_logging_follows_the_categories() {
     let cats = [c"logEvents".as_ptr()];
     let st = unsafe { fmu().fmi2SetDebugLogging(inst.c, 1, 1, cats.as_ptr()) };
     assert_eq!(st, OK);
+    // an unknown category is ignored with a warning
     let bad = [c"logNothing".as_ptr()];
     assert_eq!(
         unsafe { fmu().fmi2SetDebugLogging(inst.c, 1, 1, bad.as_ptr()) },
-        ERROR
+        WARNING
     );
-    assert!(inst.logged("unknown log category"));
+    assert!(inst.logged("unknown log category 'logNothing' ignored"));
     // switch everything off: not even errors are logged
     assert_eq!(
         unsafe { fmu().fmi2SetDebugLogging(inst.c, 0, 0, ptr::null()) },
         OK
     );
+    let before = inst.get_state();
     assert_eq!(inst.do_step(1.0, 1e-3), ERROR);
     assert!(inst.logs().is_empty());
+    assert_eq!(inst.set_state(before), OK);
+    inst.free_state(before);
     // logAll traces calls
     assert_eq!(
         unsafe { fmu().fmi2SetDebugLogging(inst.c, 1, 0, ptr::null()) },

@@ -3,8 +3,15 @@
 //! Each entry point checks its pointers, checks the instance's state against the function's
 //! allowed-state mask ([`super::instance::mask`]; a wrong order logs "fmi2X: Illegal call
 //! sequence ..." and returns fmi2Error), and runs its body under `catch_unwind`, so a panic
-//! becomes fmi2Error (and the instance's error state), never an abort of the master. The
-//! bodies are the safe methods of [`Instance`].
+//! becomes fmi2Error, never an abort of the master. The bodies are the safe methods of
+//! [`Instance`].
+//!
+//! Statuses (see [`super::instance::Mode`]): a value outside its variable's range in
+//! fmi2SetXXX is fmi2Discard (nothing set, the instance usable); every other failure is
+//! fmi2Error and puts the instance into the FMI error state, left with fmi2SetFMUstate or
+//! fmi2Reset; every non-OK return logs exactly one line "fmi2X: problem" in category
+//! logStatusError. A NULL or foreign instance gives fmi2Error without a log line (there is
+//! no logger to use).
 //!
 //! Every signature is checked at compile time against fmi-sys's `fmi2XxxTYPE` aliases, which
 //! bindgen generated from the official `fmi2FunctionTypes.h` (see the `const _` block at the
@@ -34,13 +41,19 @@ const INSTANCE_TAG: u64 = 0x464c_4558_4152_4d31; // "FLEXARM1"
 /// Tag at the start of every FMU-state allocation.
 const STATE_TAG: u64 = 0x464c_4558_5354_4154; // "FLEXSTAT"
 
-/// What an `fmi2Component` points to.
+/// What an `fmi2Component` points to. `repr(C)` keeps the tag at offset 0, so that checking a
+/// foreign pointer reads only its first 8 bytes (without it the compiler may put the tag
+/// after the instance, and the check would read far beyond a small foreign object: found by
+/// the api_sequence fuzzer with AddressSanitizer).
+#[repr(C)]
 struct Component {
     tag: u64,
     instance: Instance,
 }
 
-/// What an `fmi2FMUstate` points to: a deep copy of an instance as plain data.
+/// What an `fmi2FMUstate` points to: a deep copy of an instance as plain data; the tag first
+/// (`repr(C)`), as in [`Component`].
+#[repr(C)]
 struct FmuState {
     tag: u64,
     snapshot: Snapshot,
@@ -131,7 +144,16 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// The common frame of every function that takes an instance: NULL check, state-machine
-/// check, trace, `catch_unwind`, failure logging.
+/// check, trace, `catch_unwind`, failure logging, and the error state.
+///
+/// - A NULL (or foreign) `c` gives fmi2Error; nothing can be logged without an instance.
+/// - A call not allowed in the current state logs "fmi2X: Illegal call sequence ..." and
+///   returns fmi2Error.
+/// - A failure of the body logs one line "fmi2X: problem" with the returned status.
+/// - Every fmi2Error puts the instance into the error state (FMI 2.0 section 2.1.3; see
+///   [`super::instance::Mode`]); fmi2Discard and fmi2Warning leave the state alone.
+/// - A panic is caught: fmi2Error, the error state, and the simulator is rebuilt on the next
+///   fmi2SetFMUstate.
 ///
 /// # Safety
 /// `c` as in [`instance`]; `body` may only dereference pointers the master vouches for.
@@ -145,24 +167,32 @@ unsafe fn with_instance(
     let Some(inst) = (unsafe { instance(c) }) else {
         return fmi2Status_fmi2Error;
     };
-    if inst.mode().bit() & allowed == 0 {
-        inst.log.error(&format!(
-            "{function}: Illegal call sequence: not allowed in state {:?}",
-            inst.mode()
-        ));
-        return fmi2Status_fmi2Error;
-    }
-    inst.log.trace(|| function.to_string());
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        if inst.mode().bit() & allowed == 0 {
+            return Err(error(format!(
+                "Illegal call sequence: not allowed in state {:?}",
+                inst.mode()
+            )));
+        }
+        inst.log.trace(|| function.to_string());
+        #[cfg(any(test, feature = "fault-injection"))]
+        inst.fault_point(function);
+        body(&mut *inst)
+    }));
+    match outcome {
         Ok(Ok(status)) => status.raw(),
         Ok(Err(f)) => {
+            if f.status >= Status::Error {
+                inst.enter_error();
+            }
             inst.log.failure(function, &f);
             f.status.raw()
         }
         Err(payload) => {
-            inst.enter_error();
+            inst.enter_error_after_panic();
             inst.log.error(&format!(
-                "{function}: internal error ({}); the instance is now in the error state",
+                "{function}: internal error ({}); the instance is now in the error state \
+                 (fmi2SetFMUstate or fmi2Reset recovers)",
                 panic_text(payload.as_ref())
             ));
             fmi2Status_fmi2Error
@@ -214,9 +244,11 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 /// fmi2Instantiate: a new Co-Simulation instance, or NULL (after a log line) when the
-/// instance name is NULL or empty, the type is Model Exchange, the GUID does not match this
-/// binary, or `functions` is NULL. `fmuResourceLocation` may be anything: no resources are
-/// needed.
+/// instance name is NULL or empty, the type is Model Exchange (or unknown), or the GUID is
+/// NULL, empty or does not match this binary. NULL `functions` or a NULL logger also give
+/// NULL, silently (there is nothing to log to); FMI 2.0 requires the logger. The memory
+/// callbacks may be NULL: this FMU never calls them. `fmuResourceLocation` may be anything:
+/// no resources are needed.
 ///
 /// # Safety
 /// See the module documentation.
@@ -234,6 +266,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     let made = catch_unwind(|| {
         // SAFETY: per the contract, `functions` is NULL or valid.
         let f = unsafe { functions.as_ref() }?;
+        f.logger?;
         // SAFETY: per the contract, the instance name is NULL or NUL-terminated.
         let name = unsafe { c_str(instanceName) }
             .map(CString::from)
@@ -251,16 +284,26 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if name.is_empty() {
             return fail("instanceName is NULL or empty".into());
         }
-        if fmuType != fmi2Type_fmi2CoSimulation {
+        #[cfg(any(test, feature = "fault-injection"))]
+        if name.as_bytes() == b"fault-injection: panic in fmi2Instantiate" {
+            panic!("fault injection in fmi2Instantiate");
+        }
+        if fmuType == fmi2Type_fmi2ModelExchange {
             return fail(
-                "fmuType is Model Exchange (or unknown); FlexibleArm is a Co-Simulation FMU only"
-                    .into(),
+                "fmuType is fmi2ModelExchange; FlexibleArm is a Co-Simulation FMU only".into(),
             );
+        }
+        if fmuType != fmi2Type_fmi2CoSimulation {
+            return fail(format!(
+                "fmuType = {fmuType} is unknown; FlexibleArm is a Co-Simulation FMU only \
+                 (fmi2CoSimulation = {fmi2Type_fmi2CoSimulation})"
+            ));
         }
         // SAFETY: per the contract, the GUID is NULL or NUL-terminated.
         let given = unsafe { c_str(fmuGUID) }.map(|g| g.to_string_lossy().into_owned());
         match given {
             Some(g) if g == guid() => {}
+            Some(g) if g.is_empty() => return fail("fmuGUID is empty".into()),
             Some(g) => {
                 return fail(format!(
                     "GUID {g} does not match this binary's GUID {}",
@@ -276,7 +319,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
         comp.instance.log.trace(|| "fmi2Instantiate".into());
         Some(Box::into_raw(comp).cast::<std::ffi::c_void>())
     });
-    made.ok().flatten().unwrap_or(ptr::null_mut())
+    match made {
+        Ok(c) => c.unwrap_or(ptr::null_mut()),
+        Err(payload) => {
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: as above.
+                if let Some(f) = unsafe { functions.as_ref() } {
+                    let name = unsafe { c_str(instanceName) }
+                        .map(CString::from)
+                        .unwrap_or_default();
+                    Logger::new(f.logger, f.componentEnvironment, name, false).error(&format!(
+                        "fmi2Instantiate: internal error ({})",
+                        panic_text(payload.as_ref())
+                    ));
+                }
+            }));
+            ptr::null_mut()
+        }
+    }
 }
 
 /// fmi2FreeInstance: frees the instance (NULL is ignored).
@@ -293,6 +353,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         // SAFETY: `c` is a live Component made by Box::into_raw in fmi2Instantiate.
         let mut comp = unsafe { Box::from_raw(c.cast::<Component>()) };
         comp.tag = 0;
+        #[cfg(any(test, feature = "fault-injection"))]
+        comp.instance.fault_point("fmi2FreeInstance");
         drop(comp);
     });
 }
@@ -502,7 +564,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     }
 }
 
-/// fmi2SetBoolean: no Boolean variable can be set (the only one is an output).
+/// fmi2SetBoolean: the Boolean input impact_trigger (any non-zero value is true).
 ///
 /// # Safety
 /// See the module documentation.
@@ -922,6 +984,27 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     }
 }
 
+/// Test-only (cargo feature `fault-injection`, never in the packaged FMU): arms instance `c`
+/// so that the next call of the FMI function named `function` panics inside its
+/// `catch_unwind` frame ("fmi2DoStep/after-advance": after the simulator advanced, before the
+/// FMU time moved). Returns fmi2Error for a NULL or foreign `c` or a NULL name.
+///
+/// # Safety
+/// See the module documentation.
+#[cfg(feature = "fault-injection")]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn flexarm_inject_panic(
+    c: fmi2Component,
+    function: fmi2String,
+) -> fmi2Status {
+    // SAFETY: per the contract.
+    let (Some(inst), Some(name)) = (unsafe { instance(c) }, unsafe { c_str(function) }) else {
+        return fmi2Status_fmi2Error;
+    };
+    inst.panic_in = Some(name.to_string_lossy().into_owned());
+    fmi2Status_fmi2OK
+}
+
 // Compile-time check of every exported signature against the official header's types.
 const _: () = {
     let _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
@@ -964,20 +1047,70 @@ const _: () = {
 mod tests {
     use super::*;
     use crate::fmi2::instance::Mode;
+    use crate::variables::{VR_HUB_TORQUE, VR_OUTPUTS};
+    use std::sync::Mutex;
 
-    fn new_instance() -> fmi2Component {
-        let f = fmi2CallbackFunctions {
-            logger: None,
+    type Sink = Mutex<Vec<String>>;
+
+    /// The master's logger with the fixed arguments the FMU passes (`"%s", message`), which
+    /// is call-compatible with the variadic type on x86_64 and AArch64 Linux (see
+    /// tests/fmi_master.rs).
+    unsafe extern "C" fn logger(
+        env: fmi2ComponentEnvironment,
+        _name: fmi2String,
+        _status: fmi2Status,
+        _category: fmi2String,
+        _format: fmi2String,
+        message: fmi2String,
+    ) {
+        // SAFETY: env is a live Sink; message is NUL-terminated.
+        unsafe {
+            let sink = &*(env as *const Sink);
+            let text = CStr::from_ptr(message).to_string_lossy().into_owned();
+            sink.lock().unwrap().push(text);
+        }
+    }
+
+    type Fixed = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        fmi2String,
+    );
+
+    fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
+        // SAFETY: see `logger`.
+        let variadic = unsafe {
+            std::mem::transmute::<
+                Fixed,
+                unsafe extern "C" fn(
+                    fmi2ComponentEnvironment,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    ...
+                ),
+            >(logger)
+        };
+        fmi2CallbackFunctions {
+            logger: Some(variadic),
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        };
+            componentEnvironment: sink as *const Sink as *mut std::ffi::c_void,
+        }
+    }
+
+    fn new_named(name: &CStr, sink: &Sink) -> fmi2Component {
+        let f = callbacks(sink);
         let g = CString::new(guid()).unwrap();
-        // SAFETY: valid arguments; the callbacks are copied.
-        let c = unsafe {
+        // SAFETY: valid arguments; the callbacks are copied, the sink outlives the instance.
+        unsafe {
             fmi2Instantiate(
-                c"t".as_ptr(),
+                name.as_ptr(),
                 fmi2Type_fmi2CoSimulation,
                 g.as_ptr(),
                 ptr::null(),
@@ -985,34 +1118,162 @@ mod tests {
                 0,
                 0,
             )
-        };
+        }
+    }
+
+    fn new_instance(sink: &Sink) -> fmi2Component {
+        let c = new_named(c"t", sink);
         assert!(!c.is_null());
         c
     }
 
+    fn mode(c: fmi2Component) -> Option<Mode> {
+        // SAFETY: c is live in every caller.
+        unsafe { instance(c) }.map(|i| i.mode())
+    }
+
+    fn arm(c: fmi2Component, function: &str) {
+        // SAFETY: c is live in every caller.
+        unsafe { instance(c) }.unwrap().panic_in = Some(function.into());
+    }
+
+    fn hub_angle(c: fmi2Component) -> u64 {
+        let mut x = f64::NAN;
+        // SAFETY: valid arrays of one element.
+        assert_eq!(
+            unsafe { fmi2GetReal(c, &VR_OUTPUTS, 1, &mut x) },
+            fmi2Status_fmi2OK
+        );
+        x.to_bits()
+    }
+
     #[test]
     fn a_panic_becomes_an_error_not_an_abort() {
-        let c = new_instance();
+        let sink = Sink::default();
+        let c = new_instance(&sink);
         // SAFETY: c is live until freed below.
         unsafe {
             let st = with_instance(c, "fmi2Test", mask::FREE_INSTANCE, |_| panic!("boom"));
             assert_eq!(st, fmi2Status_fmi2Error);
-            assert_eq!(instance(c).map(|i| i.mode()), Some(Mode::Error));
+            assert_eq!(mode(c), Some(Mode::Error));
+            assert!(sink.lock().unwrap()[0].contains("fmi2Test: internal error (boom)"));
             // the error state still allows a reset
             assert_eq!(fmi2Reset(c), fmi2Status_fmi2OK);
-            assert_eq!(instance(c).map(|i| i.mode()), Some(Mode::Instantiated));
+            assert_eq!(mode(c), Some(Mode::Instantiated));
             fmi2FreeInstance(c);
         }
     }
 
+    /// The test-only fault points, through the extern "C" entry points: a panic inside
+    /// fmi2DoStep (before and after the simulator advanced), fmi2GetReal, fmi2SetFMUstate,
+    /// fmi2Instantiate and fmi2FreeInstance becomes fmi2Error (NULL for fmi2Instantiate);
+    /// fmi2SetFMUstate of an earlier state then continues bit-identically.
+    #[test]
+    fn panics_in_entry_points_are_caught_and_recoverable() {
+        let sink = Sink::default();
+        let reference = new_instance(&sink);
+        let c = new_instance(&sink);
+        // SAFETY: c and reference are live until freed at the end; arrays are valid.
+        unsafe {
+            for x in [reference, c] {
+                assert_eq!(
+                    fmi2SetupExperiment(x, 0, 0.0, 0.0, 0, 0.0),
+                    fmi2Status_fmi2OK
+                );
+                assert_eq!(fmi2EnterInitializationMode(x), fmi2Status_fmi2OK);
+                assert_eq!(fmi2ExitInitializationMode(x), fmi2Status_fmi2OK);
+                assert_eq!(fmi2SetReal(x, &VR_HUB_TORQUE, 1, &0.05), fmi2Status_fmi2OK);
+                assert_eq!(fmi2DoStep(x, 0.0, 0.01, 1), fmi2Status_fmi2OK);
+            }
+            let mut saved: fmi2FMUstate = ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut saved), fmi2Status_fmi2OK);
+            assert_eq!(fmi2DoStep(reference, 0.01, 0.01, 1), fmi2Status_fmi2OK);
+            let want = hub_angle(reference);
+            for point in [
+                "fmi2DoStep",
+                "fmi2DoStep/after-advance",
+                "fmi2GetReal",
+                "fmi2SetFMUstate",
+            ] {
+                sink.lock().unwrap().clear();
+                arm(c, point);
+                let st = if point == "fmi2GetReal" {
+                    let mut x = 0.0;
+                    fmi2GetReal(c, &VR_OUTPUTS, 1, &mut x)
+                } else if point == "fmi2SetFMUstate" {
+                    fmi2SetFMUstate(c, saved)
+                } else {
+                    fmi2DoStep(c, 0.01, 0.01, 1)
+                };
+                assert_eq!(st, fmi2Status_fmi2Error, "{point}");
+                assert_eq!(mode(c), Some(Mode::Error), "{point}");
+                let log = sink.lock().unwrap().clone();
+                assert_eq!(log.len(), 1, "{log:?}");
+                assert!(log[0].contains("internal error"), "{log:?}");
+                assert_eq!(fmi2DoStep(c, 0.01, 0.01, 1), fmi2Status_fmi2Error);
+                assert_eq!(fmi2SetFMUstate(c, saved), fmi2Status_fmi2OK, "{point}");
+                assert_eq!(mode(c), Some(Mode::StepComplete));
+                assert_eq!(fmi2DoStep(c, 0.01, 0.01, 1), fmi2Status_fmi2OK);
+                assert_eq!(hub_angle(c), want, "{point}: continues bit-identically");
+                assert_eq!(fmi2SetFMUstate(c, saved), fmi2Status_fmi2OK);
+            }
+            assert_eq!(fmi2FreeFMUstate(c, &mut saved), fmi2Status_fmi2OK);
+            arm(c, "fmi2FreeInstance");
+            fmi2FreeInstance(c);
+            fmi2FreeInstance(reference);
+        }
+        sink.lock().unwrap().clear();
+        let made = new_named(c"fault-injection: panic in fmi2Instantiate", &sink);
+        assert!(made.is_null());
+        assert_eq!(
+            *sink.lock().unwrap(),
+            ["fmi2Instantiate: internal error (fault injection in fmi2Instantiate)"]
+        );
+    }
+
+    #[test]
+    fn a_null_logger_or_callbacks_give_null() {
+        let g = CString::new(guid()).unwrap();
+        let f = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: ptr::null_mut(),
+        };
+        // SAFETY: valid strings; NULL or valid callbacks.
+        unsafe {
+            for cb in [&f as *const _, ptr::null()] {
+                let c = fmi2Instantiate(
+                    c"t".as_ptr(),
+                    fmi2Type_fmi2CoSimulation,
+                    g.as_ptr(),
+                    ptr::null(),
+                    cb,
+                    0,
+                    0,
+                );
+                assert!(c.is_null());
+            }
+        }
+    }
+
+    #[test]
+    fn tags_come_first() {
+        assert_eq!(std::mem::offset_of!(Component, tag), 0);
+        assert_eq!(std::mem::offset_of!(FmuState, tag), 0);
+    }
+
     #[test]
     fn foreign_pointers_are_rejected() {
-        let c = new_instance();
+        let sink = Sink::default();
+        let c = new_instance(&sink);
         let mut not_a_state = [0u64; 4];
         // SAFETY: c is live; the fake state is readable memory without our tag.
         unsafe {
             let st = fmi2SetFMUstate(c, not_a_state.as_mut_ptr().cast());
             assert_eq!(st, fmi2Status_fmi2Error);
+            assert!(sink.lock().unwrap()[0].contains("not created by this FMU"));
             fmi2FreeInstance(c);
         }
         assert_eq!(

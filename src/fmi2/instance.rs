@@ -5,7 +5,7 @@
 //! The instance is physics-free: parameters live in a [`Params`], the dynamics in a
 //! [`Simulator`], and every value reference is resolved through [`crate::variables`].
 
-use super::logging::{Category, Failure, Logger, Status, error};
+use super::logging::{Category, Failure, Logger, Status, discard, error};
 use crate::friction::TransitionKind;
 use crate::params::{PARAMS, Params};
 use crate::simulator::{Inputs, Outputs, SimError, Simulator, State};
@@ -17,6 +17,14 @@ use serde::{Deserialize, Serialize};
 /// `StepInProgress` and `StepCanceled` are never entered (fmi2DoStep is synchronous), nor is
 /// `Fatal` (instances share nothing, so no failure can corrupt another instance); they are
 /// listed so that the masks read like the standard's table.
+///
+/// Every call that returns fmi2Error (an illegal call sequence, a NULL or invalid argument,
+/// an invalid parameter combination at fmi2ExitInitializationMode, a failed step, an internal
+/// panic) puts the instance into `Error`, as FMI 2.0 section 2.1.3 says: from there only the
+/// getters, the FMU-state functions, fmi2SetDebugLogging, fmi2Reset and fmi2FreeInstance are
+/// allowed, and fmi2SetFMUstate (of a state taken before the error) or fmi2Reset recovers.
+/// Rejected values in fmi2SetXXX return fmi2Discard instead (the standard allows fmi2Discard
+/// for fmi2SetXXX in Co-Simulation): nothing is applied and the instance stays usable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
     /// After fmi2Instantiate or fmi2Reset.
@@ -33,7 +41,8 @@ pub enum Mode {
     StepCanceled,
     /// After fmi2Terminate.
     Terminated,
-    /// A call failed with fmi2Error in a way that leaves the simulation unusable.
+    /// A call returned fmi2Error: only getters, FMU-state functions, fmi2Reset and
+    /// fmi2FreeInstance are allowed until fmi2SetFMUstate or fmi2Reset.
     Error,
     /// Irreparable (never).
     Fatal,
@@ -140,22 +149,39 @@ impl Snapshot {
         }
     }
 
-    /// Whether the fields fit together (a simulator state exactly when simulating).
+    /// Whether the fields fit together: a simulator state exactly when simulating (either in
+    /// the error state, which can be entered before or after initialization), with as many
+    /// beam DOFs as the parameters give, and finite values.
     pub fn check(&self) -> Result<(), String> {
         let simulating = matches!(
             self.mode,
-            Mode::StepComplete | Mode::StepFailed | Mode::Terminated | Mode::Error
+            Mode::StepComplete | Mode::StepFailed | Mode::Terminated
         );
         let before = matches!(self.mode, Mode::Instantiated | Mode::InitializationMode);
-        if !(simulating || before) {
+        if !(simulating || before || self.mode == Mode::Error) {
             return Err(format!("an FMU state cannot be in mode {:?}", self.mode));
         }
-        if simulating != self.sim_state.is_some() {
+        if (simulating && self.sim_state.is_none()) || (before && self.sim_state.is_some()) {
             return Err(format!(
                 "an FMU state in mode {:?} must {}hold a simulator state",
                 self.mode,
                 if simulating { "" } else { "not " }
             ));
+        }
+        if let Some(st) = &self.sim_state {
+            if !state_is_finite(st) {
+                return Err("an FMU state holds non-finite simulator values".into());
+            }
+            let nb = 2 * self.params.elements as usize;
+            if st.q.len() != nb || st.v.len() != nb || st.a.len() != nb {
+                return Err(format!(
+                    "an FMU state with elements = {} must hold {nb} beam DOFs, not {}/{}/{}",
+                    self.params.elements,
+                    st.q.len(),
+                    st.v.len(),
+                    st.a.len()
+                ));
+            }
         }
         let e = &self.experiment;
         let u = &self.inputs;
@@ -199,9 +225,97 @@ fn sim_failure(e: SimError) -> Failure {
     error(e.to_string())
 }
 
+/// Whether every number of a simulator state is finite (a state with NaN or +-Inf can be
+/// neither stepped nor serialized).
+pub fn state_is_finite(s: &State) -> bool {
+    let scalars = [
+        s.time,
+        s.theta,
+        s.theta_dot,
+        s.theta_ddot,
+        s.slip_dir,
+        s.hub_torque,
+        s.coulomb,
+        s.dissipated,
+        s.motor_work,
+        s.impact_energy,
+    ];
+    let transitions = s.transitions.iter().flat_map(|t| [t.time, t.value]);
+    let impacts = s.impacts.iter().flat_map(|i| {
+        [
+            i.time,
+            i.sphere_velocity,
+            i.relative_velocity,
+            i.restitution,
+            i.impulse,
+            i.energy,
+        ]
+    });
+    scalars
+        .into_iter()
+        .chain(s.q.iter().copied())
+        .chain(s.v.iter().copied())
+        .chain(s.a.iter().copied())
+        .chain(transitions)
+        .chain(impacts)
+        .all(f64::is_finite)
+}
+
+/// A simulator for `params` whose initial state (the state after the impact) is finite:
+/// parameters that are each within range can still combine into an overflow (a Hertz
+/// stiffness of 1e300, say), which fmi2ExitInitializationMode must refuse, not simulate.
+fn checked_simulator(params: &Params) -> Result<Simulator, Failure> {
+    let sim = Simulator::new(params.clone()).map_err(sim_failure)?;
+    let d = sim.derived();
+    let derived = [
+        d.restitution,
+        d.contact_time,
+        d.pulse_duration,
+        d.impulse,
+        d.omega1,
+        d.omega2,
+    ];
+    if !state_is_finite(sim.state()) || !derived.iter().all(|x| x.is_finite()) {
+        return Err(error(format!(
+            "the parameters give a non-finite initial state (impact: restitution = {}, \
+             impulse = {} N s, contact time = {} s; omega1 = {} rad/s); check impact_velocity, \
+             sphere_mass, hertz_qk, hertz_A, hertz_B, delta1, delta2 and the beam parameters",
+            d.restitution, d.impulse, d.contact_time, d.omega1
+        )));
+    }
+    Ok(sim)
+}
+
 /// Tolerance for matching a master's communication point with the FMU time.
 fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
+}
+
+/// The most internal Newmark steps one fmi2DoStep may take (about a minute of computing):
+/// a larger communicationStepSize / internal_step is refused instead of running for hours.
+pub const MAX_INTERNAL_STEPS_PER_DO_STEP: f64 = 1e8;
+
+/// What went wrong in [`Instance::set`], in the order it is checked.
+fn not_settable(var: &Variable, stepping: bool) -> Option<Failure> {
+    match var.access {
+        Access::Param(info) if stepping && !info.tunable => Some(error(format!(
+            "parameter {} has variability \"fixed\": it cannot change after \
+             fmi2ExitInitializationMode",
+            info.name
+        ))),
+        Access::Param(_) | Access::Input { .. } => None,
+        Access::Output(_) | Access::Derived(_) => {
+            let what = if var.causality == Causality::Output {
+                "an output"
+            } else {
+                "a calculated parameter"
+            };
+            Some(error(format!(
+                "value reference {} ({}) is {what} and cannot be set",
+                var.vr, var.name
+            )))
+        }
+    }
 }
 
 /// One FMU instance.
@@ -216,6 +330,12 @@ pub struct Instance {
     /// The simulator: the running one from fmi2ExitInitializationMode on; before that a cache
     /// built on demand for reading outputs, dropped when a parameter changes.
     sim: Option<Simulator>,
+    /// Set when a panic interrupted a call: the simulator's caches may be inconsistent, so
+    /// the next fmi2SetFMUstate rebuilds it instead of reusing it.
+    poisoned: bool,
+    /// Test-only fault injection: the name of the FMI function that is to panic.
+    #[cfg(any(test, feature = "fault-injection"))]
+    pub panic_in: Option<String>,
 }
 
 impl Instance {
@@ -230,6 +350,9 @@ impl Instance {
             experiment: s.experiment,
             time: s.time,
             sim: None,
+            poisoned: false,
+            #[cfg(any(test, feature = "fault-injection"))]
+            panic_in: None,
         }
     }
 
@@ -243,10 +366,26 @@ impl Instance {
         self.time
     }
 
-    /// Marks the instance unusable after an internal failure (a panic): only reading,
-    /// fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance remain.
+    /// The error state after a call returned fmi2Error: only reading, the FMU-state
+    /// functions, fmi2Reset and fmi2FreeInstance remain.
     pub fn enter_error(&mut self) {
         self.mode = Mode::Error;
+    }
+
+    /// The error state after a panic interrupted a call: as [`Instance::enter_error`], and
+    /// the simulator is rebuilt, never reused, by the next fmi2SetFMUstate.
+    pub fn enter_error_after_panic(&mut self) {
+        self.mode = Mode::Error;
+        self.poisoned = true;
+    }
+
+    /// Test-only fault injection: panics if `function` was armed with `panic_in`.
+    #[cfg(any(test, feature = "fault-injection"))]
+    pub fn fault_point(&mut self, function: &str) {
+        if self.panic_in.as_deref() == Some(function) {
+            self.panic_in = None;
+            panic!("fault injection in {function}");
+        }
     }
 
     /// fmi2SetupExperiment.
@@ -296,11 +435,13 @@ impl Instance {
     }
 
     /// fmi2ExitInitializationMode: builds the simulator (checking the combined parameter
-    /// conditions) and logs the impact.
+    /// conditions: the message names the parameter) and logs the impact. A failure is an
+    /// fmi2Error: the caller puts the instance into the error state, from which fmi2Reset or
+    /// fmi2SetFMUstate (for example of a state taken in initialization mode) recovers.
     pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
         let sim = match self.sim.take() {
             Some(sim) => sim,
-            None => Simulator::new(self.params.clone()).map_err(sim_failure)?,
+            None => checked_simulator(&self.params)?,
         };
         self.time = self.experiment.start_time;
         if self.log.enabled(Category::Events) {
@@ -391,7 +532,7 @@ impl Instance {
     /// it is built from the current parameters on first use.
     fn simulator(&mut self) -> Result<&Simulator, Failure> {
         if self.sim.is_none() {
-            self.sim = Some(Simulator::new(self.params.clone()).map_err(sim_failure)?);
+            self.sim = Some(checked_simulator(&self.params)?);
         }
         self.sim
             .as_ref()
@@ -428,11 +569,18 @@ impl Instance {
     }
 
     /// fmi2SetReal/Integer/Boolean: sets each value reference of type `ty` to `value(index)`.
-    /// All or nothing: a rejected value leaves the instance unchanged.
+    /// All or nothing: a rejected call leaves the instance unchanged.
     ///
-    /// Parameters are accepted before fmi2ExitInitializationMode (each value checked against
-    /// its range; the combined conditions are checked at fmi2ExitInitializationMode), tunable
-    /// parameters also while stepping; the input hub_torque at any time.
+    /// Two passes. First every value reference is checked against the variable table: an
+    /// unknown one, one of another type, an output or calculated parameter, or a fixed
+    /// parameter after fmi2ExitInitializationMode is a master error (fmi2Error). Then the
+    /// values: one outside its variable's range (NaN, +-Inf, below min or above max) is
+    /// rejected with fmi2Discard, which FMI 2.0 allows for fmi2SetXXX; nothing is applied
+    /// and the instance stays usable.
+    ///
+    /// Parameters are accepted before fmi2ExitInitializationMode (the combined conditions
+    /// are checked at fmi2ExitInitializationMode), tunable parameters also while stepping;
+    /// the inputs at any time.
     pub fn set(
         &mut self,
         vrs: &[u32],
@@ -440,51 +588,62 @@ impl Instance {
         value: impl Fn(usize) -> f64,
     ) -> Result<Status, Failure> {
         let stepping = self.mode == Mode::StepComplete;
+        let mut vars = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let var = Self::variable(vr, ty)?;
+            if let Some(f) = not_settable(var, stepping) {
+                return Err(f);
+            }
+            vars.push(var);
+        }
         let mut params = self.params.clone();
         let mut inputs = self.inputs;
         let mut params_changed = false;
-        for (i, &vr) in vrs.iter().enumerate() {
-            let var = Self::variable(vr, ty)?;
+        for (i, var) in vars.into_iter().enumerate() {
             let x = value(i);
             match var.access {
                 Access::Param(info) => {
-                    if stepping && !info.tunable {
-                        return Err(error(format!(
-                            "parameter {} has variability \"fixed\": it cannot change after \
-                             fmi2ExitInitializationMode",
-                            info.name
-                        )));
-                    }
-                    params.set(info.name, x).map_err(|e| error(e.to_string()))?;
+                    params
+                        .set(info.name, x)
+                        .map_err(|e| discard(format!("{e}; nothing was set")))?;
                     params_changed = true;
                 }
                 Access::Input { put, .. } => {
                     if !x.is_finite() {
-                        return Err(error(format!("input {} = {x} must be finite", var.name)));
+                        return Err(discard(format!(
+                            "input {} = {x} must be finite; nothing was set",
+                            var.name
+                        )));
                     }
                     put(&mut inputs, x);
                 }
                 Access::Output(_) | Access::Derived(_) => {
-                    let what = if var.causality == Causality::Output {
-                        "an output"
-                    } else {
-                        "a calculated parameter"
-                    };
-                    return Err(error(format!("{} is {what} and cannot be set", var.name)));
+                    return Err(error(format!("{} cannot be set", var.name)));
                 }
             }
         }
         if params_changed {
             if stepping {
-                params.validate().map_err(|e| error(e.to_string()))?;
+                params
+                    .validate()
+                    .map_err(|e| discard(format!("{e}; nothing was set")))?;
                 let sim = self
                     .sim
                     .as_mut()
                     .ok_or_else(|| error("no simulator is available"))?;
+                // tunable parameters only enter the friction law, so applying them one by one
+                // cannot fail half-way once the whole set validated
+                let mut applied: Vec<(&'static str, f64)> = Vec::new();
                 for info in PARAMS.iter().filter(|i| i.tunable) {
-                    let v = (info.get)(&params);
-                    if v.to_bits() != (info.get)(sim.params()).to_bits() {
-                        sim.set_tunable(info.name, v).map_err(sim_failure)?;
+                    let (v, old) = ((info.get)(&params), (info.get)(sim.params()));
+                    if v.to_bits() != old.to_bits() {
+                        if let Err(e) = sim.set_tunable(info.name, v) {
+                            for &(name, old) in applied.iter().rev() {
+                                let _ = sim.set_tunable(name, old);
+                            }
+                            return Err(discard(format!("{e}; nothing was set")));
+                        }
+                        applied.push((info.name, old));
                     }
                 }
             } else {
@@ -543,19 +702,23 @@ impl Instance {
                 t + h
             )));
         }
+        let dt = self.params.internal_step;
+        if h / dt > MAX_INTERNAL_STEPS_PER_DO_STEP {
+            return Err(error(format!(
+                "communicationStepSize = {h} needs {:e} internal steps of internal_step = {dt}, \
+                 more than the {MAX_INTERNAL_STEPS_PER_DO_STEP:e} one fmi2DoStep may take; \
+                 split it into shorter communication steps",
+                (h / dt).ceil()
+            )));
+        }
         let sim = self
             .sim
             .as_mut()
             .ok_or_else(|| error("no simulator is available"))?;
         let before = Self::event_counts(sim);
-        match sim.advance_inputs(h, &self.inputs) {
-            Ok(()) => {}
-            Err(e @ SimError::Argument(_)) => return Err(sim_failure(e)),
-            Err(e) => {
-                self.mode = Mode::Error;
-                return Err(sim_failure(e));
-            }
-        }
+        sim.advance_inputs(h, &self.inputs).map_err(sim_failure)?;
+        #[cfg(any(test, feature = "fault-injection"))]
+        self.fault_point("fmi2DoStep/after-advance");
         self.time = t + h;
         if let Some(sim) = &self.sim {
             self.log_events(sim, before);
@@ -584,13 +747,14 @@ impl Instance {
     /// reused when its parameters equal the snapshot's bit for bit, rebuilt otherwise.
     pub fn restore(&mut self, snap: &Snapshot) -> Result<Status, Failure> {
         snap.check().map_err(error)?;
+        let poisoned = self.poisoned;
         let sim = match &snap.sim_state {
             None => None,
             Some(state) => {
                 let reuse = self
                     .sim
                     .as_mut()
-                    .filter(|s| same_params(s.params(), &snap.params));
+                    .filter(|s| !poisoned && same_params(s.params(), &snap.params));
                 match reuse {
                     Some(sim) => {
                         sim.set_state(state.clone()).map_err(sim_failure)?;
@@ -605,6 +769,7 @@ impl Instance {
             }
         };
         self.sim = sim;
+        self.poisoned = false;
         self.mode = snap.mode;
         self.params = snap.params.clone();
         self.inputs = snap.inputs;

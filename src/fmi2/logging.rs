@@ -55,10 +55,19 @@ pub fn error(message: impl Into<String>) -> Failure {
     }
 }
 
-/// A failure with status fmi2Discard (a status the FMU cannot provide).
+/// A failure with status fmi2Discard: a rejected value (fmi2SetXXX, nothing applied) or a
+/// status the FMU cannot provide (fmi2GetXXXStatus). The instance stays usable.
 pub fn discard(message: impl Into<String>) -> Failure {
     Failure {
         status: Status::Discard,
+        message: message.into(),
+    }
+}
+
+/// A failure with status fmi2Warning: the call did its work, but something was ignored.
+pub fn warning(message: impl Into<String>) -> Failure {
+    Failure {
+        status: Status::Warning,
         message: message.into(),
     }
 }
@@ -144,25 +153,28 @@ impl Logger {
     }
 
     /// fmi2SetDebugLogging: `on` for the named categories, or for all if `names` is empty.
-    /// Unknown names reject the whole call.
+    /// Unknown names are ignored with an fmi2Warning naming them (as the FMU SDK does); the
+    /// known ones are applied.
     pub fn set(&mut self, on: bool, names: &[&CStr]) -> Result<(), Failure> {
-        let mut cats = Vec::with_capacity(names.len());
-        for n in names {
-            let c = Category::from_name(n).ok_or_else(|| {
-                error(format!(
-                    "unknown log category '{}'; declared: logEvents, logStatusError, logAll",
-                    n.to_string_lossy()
-                ))
-            })?;
-            cats.push(c);
-        }
-        if cats.is_empty() {
+        if names.is_empty() {
             self.enabled = [on; 3];
+            return Ok(());
         }
-        for c in cats {
-            self.enabled[c.index()] = on;
+        let mut unknown = Vec::new();
+        for n in names {
+            match Category::from_name(n) {
+                Some(c) => self.enabled[c.index()] = on,
+                None => unknown.push(format!("'{}'", n.to_string_lossy())),
+            }
         }
-        Ok(())
+        if unknown.is_empty() {
+            Ok(())
+        } else {
+            Err(warning(format!(
+                "unknown log category {} ignored; declared: logEvents, logStatusError, logAll",
+                unknown.join(", ")
+            )))
+        }
     }
 
     /// Sends `message` to the master if `category` is enabled.
@@ -203,14 +215,14 @@ impl Logger {
         }
     }
 
-    /// Logs a failure of function `function`.
+    /// Logs a failure of function `function`: one line "fmi2X: message" with the returned
+    /// status, in category logStatusError (on by default), whatever the status.
     pub fn failure(&self, function: &str, f: &Failure) {
-        let category = if f.status >= Status::Error {
-            Category::StatusError
-        } else {
-            Category::All
-        };
-        self.log(f.status, category, &format!("{function}: {}", f.message));
+        self.log(
+            f.status,
+            Category::StatusError,
+            &format!("{function}: {}", f.message),
+        );
     }
 }
 
@@ -236,7 +248,19 @@ mod tests {
         assert_eq!(l.enabled, [true, true, false]);
         assert!(l.set(false, &[]).is_ok());
         assert_eq!(l.enabled, [false; 3]);
-        assert!(l.set(true, &[c"logEvents", c"nope"]).is_err());
-        assert_eq!(l.enabled, [false; 3]);
+        let w = l.set(true, &[c"logEvents", c"nope"]).unwrap_err();
+        assert_eq!(w.status, Status::Warning);
+        assert!(w.message.contains("'nope'"), "{}", w.message);
+        assert_eq!(
+            l.enabled,
+            [true, false, false],
+            "the known category is applied"
+        );
+        assert!(l.set(true, &[c"nope"]).is_err());
+        assert_eq!(
+            l.enabled,
+            [true, false, false],
+            "unknown names switch nothing"
+        );
     }
 }

@@ -14,7 +14,9 @@
 //! The payload is plain data: parameter values, instance fields and the simulator's
 //! [`crate::State`]. Floats are written in shortest round-trip form and read back exactly, so a
 //! restored state continues bit-identically. Decoding checks every length before it reads,
-//! then the checksum, the version, the GUID and the parameter ranges.
+//! then the checksum (FNV-1a-64 detects every single-byte change: each step of the hash is a
+//! bijection of its state), the version, the GUID, the parameter ranges and the consistency
+//! of the snapshot (mode, beam DOF counts, finite values).
 
 use super::instance::Snapshot;
 use crate::params::Params;
@@ -60,6 +62,8 @@ pub fn encode(snapshot: &Snapshot, guid: &str) -> Result<Vec<u8>, String> {
     out.extend_from_slice(&payload);
     let sum = fnv1a64(&out, 0);
     out.extend_from_slice(&sum.to_le_bytes());
+    // never hand out bytes this FMU cannot read back
+    decode(&out, guid).map_err(|e| format!("the state cannot be serialized: {e}"))?;
     Ok(out)
 }
 
@@ -103,6 +107,9 @@ pub fn decode(bytes: &[u8], guid: &str) -> Result<Snapshot, String> {
         ));
     }
     check_params(&env.snapshot.params)?;
+    env.snapshot
+        .check()
+        .map_err(|e| format!("serialized state: {e}"))?;
     Ok(env.snapshot)
 }
 

@@ -11,6 +11,7 @@ from fmpy.fmi1 import FMICallException
 import fmu_run
 
 HERE = __import__("pathlib").Path(__file__).resolve().parent
+FMI2_DISCARD = 2
 FMI2_ERROR = 3
 
 
@@ -77,44 +78,66 @@ def test_wrong_call_order_returns_an_error(make_slave, vrs):
         slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
     assert e.value.status == FMI2_ERROR
     assert slave.log.contains("fmi2DoStep: Illegal call sequence")
+    # fmi2Error puts the instance into the error state: only getters, FMU states, reset
+    with pytest.raises(FMICallException):
+        slave.setReal([vrs["L"]], [0.5])
+    assert slave.log.contains("fmi2SetReal: Illegal call sequence: not allowed in state Error")
+    assert slave.getReal([vrs["L"]]) == [0.7652]
+    slave.reset()
     with pytest.raises(FMICallException):
         slave.exitInitializationMode()
+    slave.reset()
     fmu_run.start(slave)
+    state = slave.getFMUstate()
     with pytest.raises(FMICallException):
         slave.enterInitializationMode()
+    slave.setFMUstate(state)  # recovers from the error state
     with pytest.raises(FMICallException):
         slave.setupExperiment(startTime=0.0)
-    # the instance is still usable
+    slave.setFMUstate(state)
     slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
     slave.terminate()
     with pytest.raises(FMICallException):
         slave.doStep(currentCommunicationPoint=1e-3, communicationStepSize=1e-3)
+    slave.freeFMUstate(state)
 
 
 def test_bad_values_are_rejected(make_slave, vrs):
     slave = make_slave()
+    # values outside their range: fmi2Discard, nothing set, the instance stays usable
     for bad in (float("nan"), -1.0, float("inf")):
-        with pytest.raises(FMICallException):
+        with pytest.raises(FMICallException) as e:
             slave.setReal([vrs["L"]], [bad])
+        assert e.value.status == FMI2_DISCARD
     assert slave.log.contains("parameter L")
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException) as e:
         slave.setInteger([vrs["elements"]], [0])
+    assert e.value.status == FMI2_DISCARD
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     assert slave.getReal([vrs["L"]]) == [0.7652]
+    init = slave.getFMUstate()
+    # an invalid combination fails at fmi2ExitInitializationMode: fmi2Error, the error state
     slave.setInteger([vrs["impact_modes"]], [31])
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException) as e:
         slave.exitInitializationMode()
+    assert e.value.status == FMI2_ERROR
     assert slave.log.contains("impact_modes")
+    slave.setFMUstate(init)  # back to initialization mode
+    slave.freeFMUstate(init)
     slave.setInteger([vrs["impact_modes"]], [3])
     slave.exitInitializationMode()
-    with pytest.raises(FMICallException):
+    stepping = slave.getFMUstate()
+    with pytest.raises(FMICallException) as e:
         slave.setReal([vrs["E"]], [7e10])  # fixed after initialization
+    assert e.value.status == FMI2_ERROR
+    slave.setFMUstate(stepping)
     slave.setReal([vrs["static_friction_pos"]], [0.05])  # tunable
     assert slave.getReal([vrs["static_friction_pos"]]) == [0.05]
     with pytest.raises(FMICallException):
         slave.doStep(currentCommunicationPoint=0.3, communicationStepSize=1e-3)
     assert slave.log.contains("does not match the FMU time")
+    slave.freeFMUstate(stepping)
 
 
 def test_start_time_offsets_the_fmu_time(make_slave, model_description, vrs):

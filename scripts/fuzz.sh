@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Fuzzes the FMU boundary with cargo-fuzz (libFuzzer + AddressSanitizer) on the stable
+# toolchain (RUSTC_BOOTSTRAP=1 admits cargo-fuzz's -Z flags). Two targets (fuzz/):
+#   api_sequence  random sequences of the 34 FMI calls with good and bad arguments
+#   deserialize   random buffers for fmi2DeSerializeFMUstate
+# The seeds and past findings are in tests/fuzz_corpus/<target>/ (replayed by
+# tests/fuzz_regressions.rs); new corpus entries go to fuzz/corpus/<target>/ (not committed).
+# A finding is written to fuzz/artifacts/<target>/crash-*: copy it to
+# tests/fuzz_corpus/<target>/ and restate it as a test in tests/fuzz_regressions.rs.
+#
+# Usage: bash scripts/fuzz.sh [seconds per target, default 300] [target ...]
+# Extra libFuzzer flags in FUZZ_ARGS, e.g. FUZZ_ARGS="-len_control=0 -max_len=1024".
+set -euo pipefail
+cd "$(dirname "$0")/.."
+secs=${1:-300}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(api_sequence deserialize)
+command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
+export RUSTC_BOOTSTRAP=1
+cd fuzz
+for t in "${targets[@]}"; do
+    mkdir -p "corpus/$t"
+    echo "== fuzz $t for $secs s"
+    cargo fuzz run -O "$t" "corpus/$t" "../tests/fuzz_corpus/$t" -- \
+        -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -max_len=4096 \
+        -print_final_stats=1 ${FUZZ_ARGS:-}
+done

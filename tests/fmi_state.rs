@@ -1,0 +1,237 @@
+//! FMU state through the C ABI: restored and deserialized states continue bit-identically,
+//! also in a fresh process (this test binary re-executed with an environment variable), and
+//! every damaged buffer is rejected.
+
+mod abi;
+
+use abi::*;
+use fmi_sys::fmi2::*;
+use std::path::PathBuf;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+/// Set in the child process: the directory with `state.bin`, where it writes `rows.bin`.
+const CHILD_ENV: &str = "FLEXARM_STATE_CHILD_DIR";
+const SPLIT: usize = 25;
+const START: f64 = 0.25;
+const STEPS: usize = 60;
+
+/// Runs schedule steps `from..to` starting at time `t`, returning every output (as bits)
+/// after every step.
+fn run(inst: &Inst, from: usize, to: usize) -> Vec<u64> {
+    let sched = schedule(STEPS);
+    let mut t: f64 = START + sched[..from].iter().map(|s| s.0).sum::<f64>();
+    let mut rows = Vec::new();
+    for &(h, tau) in &sched[from..to] {
+        assert_eq!(inst.set_real(&[vr("hub_torque")], &[tau]), OK);
+        assert_eq!(inst.do_step(t, h), OK, "{:?}", inst.logs());
+        t += h;
+        rows.extend(inst.outputs());
+    }
+    rows
+}
+
+/// The instance of both processes: friction and impact settings that make the hub stick and
+/// slip within the schedule, and a triggered second impact.
+fn configured() -> Inst {
+    let inst = instantiate();
+    assert_eq!(
+        inst.set_real(
+            &[
+                vr("stick_kinetic_energy"),
+                vr("stick_hub_speed"),
+                vr("viscous_friction")
+            ],
+            &[1.0, 0.5, 0.008]
+        ),
+        OK
+    );
+    assert_eq!(inst.set_int(&[vr("elements")], &[12]), OK);
+    inst.start(START, Some(100.0));
+    inst
+}
+
+fn to_bytes(rows: &[u64]) -> Vec<u8> {
+    rows.iter().flat_map(|x| x.to_le_bytes()).collect()
+}
+
+/// The child half of `serialized_state_continues_in_a_fresh_process`; a no-op unless
+/// started by it.
+#[test]
+fn child_continues_from_serialized_state() {
+    let Some(dir) = std::env::var_os(CHILD_ENV).map(PathBuf::from) else {
+        return;
+    };
+    let bytes = std::fs::read(dir.join("state.bin")).unwrap();
+    // a fresh instance of a fresh process, in another state with other parameters
+    let inst = instantiate();
+    assert_eq!(inst.set_int(&[vr("elements")], &[4]), OK);
+    inst.start(0.0, None);
+    assert_eq!(inst.do_step(0.0, 0.3), OK);
+    let s = inst.deserialize(&bytes).expect("deserialize in the child");
+    assert_eq!(inst.set_state(s), OK, "{:?}", inst.logs());
+    inst.free_state(s);
+    let rows = run(&inst, SPLIT, STEPS);
+    std::fs::write(dir.join("rows.bin"), to_bytes(&rows)).unwrap();
+    std::fs::write(dir.join("pid"), std::process::id().to_string()).unwrap();
+}
+
+#[test]
+fn serialized_state_continues_in_a_fresh_process() {
+    let inst = configured();
+    run(&inst, 0, SPLIT);
+    // a triggered impact, so the state holds an impact record
+    assert_eq!(inst.set_real(&[vr("impact_sphere_velocity")], &[-0.8]), OK);
+    assert_eq!(inst.set_bool(&[vr("impact_trigger")], &[1]), OK);
+    let s = inst.get_state();
+    let bytes = inst.serialize(s);
+    inst.free_state(s);
+    let here = run(&inst, SPLIT, STEPS);
+
+    let dir = std::env::temp_dir().join(format!("flexarm-state-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("state.bin"), &bytes).unwrap();
+    let mut child = Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "child_continues_from_serialized_state",
+            "--test-threads=1",
+        ])
+        .env(CHILD_ENV, &dir)
+        .spawn()
+        .expect("re-execute the test binary");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(st) = child.try_wait().unwrap() {
+            break st;
+        }
+        if start.elapsed() > Duration::from_secs(120) {
+            let _ = child.kill();
+            panic!("the child process did not finish within 120 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(status.success(), "child failed: {status}");
+    let pid: u32 = std::fs::read_to_string(dir.join("pid"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_ne!(pid, std::process::id(), "a different process");
+    let there = std::fs::read(dir.join("rows.bin")).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(there.len(), here.len() * 8);
+    assert!(
+        there == to_bytes(&here),
+        "the fresh process continues bit-identically"
+    );
+}
+
+#[test]
+fn states_of_every_phase_restore_that_phase_through_serialization() {
+    let inst = instantiate();
+    let other = instantiate();
+    // instantiated, initialization mode, stepping, terminated
+    let mut blobs = Vec::new();
+    let snap = |i: &Inst, blobs: &mut Vec<Vec<u8>>| blobs.push(i.state_bytes());
+    assert_eq!(inst.set_real(&[vr("zeta1")], &[0.002]), OK);
+    snap(&inst, &mut blobs);
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.enter_init(), OK);
+    snap(&inst, &mut blobs);
+    assert_eq!(inst.exit_init(), OK);
+    assert_eq!(inst.do_step(0.0, 0.05), OK);
+    snap(&inst, &mut blobs);
+    assert_eq!(inst.terminate(), OK);
+    snap(&inst, &mut blobs);
+    for (k, b) in blobs.iter().enumerate() {
+        let s = other.deserialize(b).unwrap();
+        assert_eq!(other.set_state(s), OK);
+        other.free_state(s);
+        assert_eq!(&other.state_bytes(), b, "phase {k}: restored bit for bit");
+    }
+    // the restored phases behave as such
+    let s = other.deserialize(&blobs[1]).unwrap();
+    assert_eq!(other.set_state(s), OK);
+    assert_eq!(other.exit_init(), OK, "initialization mode");
+    assert_eq!(other.set_state(s), OK);
+    other.free_state(s);
+    let s = other.deserialize(&blobs[2]).unwrap();
+    assert_eq!(other.set_state(s), OK);
+    other.free_state(s);
+    assert_eq!(other.do_step(0.05, 0.01), OK, "stepping");
+}
+
+/// Every single-bit flip and every byte inverted, at every position of a real serialized
+/// state, and every truncation, is rejected with fmi2Error (never accepted, never a crash);
+/// afterwards the instance recovers with fmi2SetFMUstate and continues bit-identically.
+#[test]
+fn every_damaged_buffer_is_rejected() {
+    bounded("damaged buffers", Duration::from_secs(120), || {
+        let inst = configured();
+        run(&inst, 0, 10);
+        let good = inst.get_state();
+        let bytes = inst.serialize(good);
+        let after = run(&inst, 10, 14);
+        assert_eq!(inst.set_state(good), OK);
+
+        let mut checked = 0usize;
+        let mut reasons = std::collections::BTreeMap::<String, usize>::new();
+        let mut damaged = bytes.clone();
+        for pos in 0..bytes.len() {
+            for mask in [1u8, 2, 4, 8, 16, 32, 64, 128, 0xff] {
+                damaged[pos] ^= mask;
+                match inst.deserialize(&damaged) {
+                    Err(st) => assert_eq!(st, ERROR, "byte {pos} ^ {mask:#x}"),
+                    Ok(_) => panic!("byte {pos} ^ {mask:#x} was accepted"),
+                }
+                damaged[pos] ^= mask;
+                checked += 1;
+            }
+            if pos % 256 == 0 || pos + 1 == bytes.len() {
+                for l in inst.logs() {
+                    let key = l
+                        .message
+                        .trim_start_matches("fmi2DeSerializeFMUstate: ")
+                        .split([':', '(', '0', '1', '2', '3', '4', '5', '6', '7', '8', '9'])
+                        .next()
+                        .unwrap_or_default()
+                        .trim()
+                        .to_string();
+                    *reasons.entry(key).or_default() += 1;
+                }
+                inst.clear_log();
+            }
+        }
+        for n in 0..bytes.len() {
+            assert_eq!(
+                inst.deserialize(&bytes[..n]).err(),
+                Some(ERROR),
+                "truncated to {n}"
+            );
+            checked += 1;
+        }
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert_eq!(
+            inst.deserialize(&longer).err(),
+            Some(ERROR),
+            "one byte appended"
+        );
+        inst.clear_log();
+        println!(
+            "{checked} damaged variants of a {}-byte state rejected; sampled reasons: {reasons:?}",
+            bytes.len()
+        );
+        // the rejections left the instance in the error state, with its data unchanged
+        assert_eq!(inst.do_step(0.0, 0.01), ERROR);
+        assert_eq!(inst.set_state(good), OK);
+        assert_eq!(run(&inst, 10, 14), after, "continues bit-identically");
+        // and the undamaged bytes still load
+        let s = inst.deserialize(&bytes).unwrap();
+        assert_eq!(inst.set_state(s), OK);
+        assert_eq!(run(&inst, 10, 14), after);
+        inst.free_state(s);
+        inst.free_state(good);
+        let _ = fmi2Status_fmi2OK;
+    });
+}

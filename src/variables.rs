@@ -397,9 +397,27 @@ pub fn variables() -> &'static [Variable] {
     &TABLE
 }
 
-/// The row with value reference `vr`.
+/// Position in [`variables`] + 1 of each value reference (0: none), indexed by value
+/// reference: `fmi2Get*`/`fmi2Set*` resolve every value reference through it.
+static INDEX: LazyLock<Vec<u16>> = LazyLock::new(|| {
+    let table = variables();
+    let max = table.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+    let mut index = vec![0u16; max + 1];
+    for (i, v) in table.iter().enumerate() {
+        assert_eq!(
+            index[v.vr as usize], 0,
+            "value reference {} used twice",
+            v.vr
+        );
+        index[v.vr as usize] = u16::try_from(i + 1).expect("fewer than 65535 variables");
+    }
+    index
+});
+
+/// The row with value reference `vr` (a direct lookup, no search).
 pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    variables().iter().find(|v| v.vr == vr)
+    let i = *INDEX.get(usize::try_from(vr).ok()?)?;
+    variables().get(usize::from(i).checked_sub(1)?)
 }
 
 /// The row named `name`.
@@ -500,6 +518,15 @@ mod tests {
         assert_eq!(by_name("stuck").unwrap().ty, VarType::Boolean);
         assert_eq!(by_name("elements").unwrap().ty, VarType::Integer);
         assert_eq!(by_vr(VR_HUB_TORQUE).unwrap().name, "hub_torque");
+    }
+
+    #[test]
+    fn the_vr_index_agrees_with_a_search() {
+        let max = variables().iter().map(|v| v.vr).max().unwrap();
+        for vr in (0..=max + 2).chain([u32::MAX - 1, u32::MAX]) {
+            let want = variables().iter().find(|v| v.vr == vr);
+            assert_eq!(by_vr(vr).map(|v| v.name), want.map(|v| v.name), "vr {vr}");
+        }
     }
 
     #[test]

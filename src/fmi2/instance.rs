@@ -318,6 +318,40 @@ fn not_settable(var: &Variable, stepping: bool) -> Option<Failure> {
     }
 }
 
+/// A simulator and its outputs, computed at most once per simulator state: a master reads
+/// them with several fmi2Get calls after each step (fmpy's `simulate_fmu` makes three), and
+/// [`Simulator::outputs`] evaluates energies (quadratic forms over all DOFs). Every mutable
+/// access to the simulator goes through [`Cached::get_mut`], which drops the outputs.
+struct Cached {
+    sim: Simulator,
+    outputs: Option<Outputs>,
+}
+
+impl Cached {
+    fn new(sim: Simulator) -> Self {
+        Self { sim, outputs: None }
+    }
+
+    fn get(&self) -> &Simulator {
+        &self.sim
+    }
+
+    /// The simulator for changing it: its cached outputs are dropped.
+    fn get_mut(&mut self) -> &mut Simulator {
+        self.outputs = None;
+        &mut self.sim
+    }
+
+    fn into_inner(self) -> Simulator {
+        self.sim
+    }
+
+    /// The outputs of the current state, computed on first use.
+    fn outputs(&mut self) -> Outputs {
+        *self.outputs.get_or_insert_with(|| self.sim.outputs())
+    }
+}
+
 /// One FMU instance.
 pub struct Instance {
     /// The logger (master callback, instance name, categories).
@@ -329,7 +363,7 @@ pub struct Instance {
     time: f64,
     /// The simulator: the running one from fmi2ExitInitializationMode on; before that a cache
     /// built on demand for reading outputs, dropped when a parameter changes.
-    sim: Option<Simulator>,
+    sim: Option<Cached>,
     /// Set when a panic interrupted a call: the simulator's caches may be inconsistent, so
     /// the next fmi2SetFMUstate rebuilds it instead of reusing it.
     poisoned: bool,
@@ -440,7 +474,7 @@ impl Instance {
     /// fmi2SetFMUstate (for example of a state taken in initialization mode) recovers.
     pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
         let sim = match self.sim.take() {
-            Some(sim) => sim,
+            Some(cached) => cached.into_inner(),
             None => checked_simulator(&self.params)?,
         };
         self.time = self.experiment.start_time;
@@ -461,7 +495,7 @@ impl Instance {
             }
         }
         self.log_events(&sim, (0, 0));
-        self.sim = Some(sim);
+        self.sim = Some(Cached::new(sim));
         self.mode = Mode::StepComplete;
         Ok(Status::Ok)
     }
@@ -530,12 +564,12 @@ impl Instance {
 
     /// The simulator for reading outputs and calculated parameters; in initialization mode
     /// it is built from the current parameters on first use.
-    fn simulator(&mut self) -> Result<&Simulator, Failure> {
+    fn simulator(&mut self) -> Result<&mut Cached, Failure> {
         if self.sim.is_none() {
-            self.sim = Some(checked_simulator(&self.params)?);
+            self.sim = Some(Cached::new(checked_simulator(&self.params)?));
         }
         self.sim
-            .as_ref()
+            .as_mut()
             .ok_or_else(|| error("no simulator is available"))
     }
 
@@ -547,21 +581,13 @@ impl Instance {
         ty: VarType,
         mut put: impl FnMut(usize, f64),
     ) -> Result<Status, Failure> {
-        let mut outputs: Option<Outputs> = None;
         for (i, &vr) in vrs.iter().enumerate() {
             let var = Self::variable(vr, ty)?;
             let x = match var.access {
                 Access::Param(info) => (info.get)(&self.params),
                 Access::Input { get, .. } => get(&self.inputs),
-                Access::Output(get) => match outputs {
-                    Some(o) => get(&o),
-                    None => {
-                        let o = self.simulator()?.outputs();
-                        outputs = Some(o);
-                        get(&o)
-                    }
-                },
-                Access::Derived(get) => get(&self.simulator()?.derived()),
+                Access::Output(get) => get(&self.simulator()?.outputs()),
+                Access::Derived(get) => get(&self.simulator()?.get().derived()),
             };
             put(i, x);
         }
@@ -630,6 +656,7 @@ impl Instance {
                 let sim = self
                     .sim
                     .as_mut()
+                    .map(Cached::get_mut)
                     .ok_or_else(|| error("no simulator is available"))?;
                 // tunable parameters only enter the friction law, so applying them one by one
                 // cannot fail half-way once the whole set validated
@@ -714,14 +741,15 @@ impl Instance {
         let sim = self
             .sim
             .as_mut()
+            .map(Cached::get_mut)
             .ok_or_else(|| error("no simulator is available"))?;
         let before = Self::event_counts(sim);
         sim.advance_inputs(h, &self.inputs).map_err(sim_failure)?;
         #[cfg(any(test, feature = "fault-injection"))]
         self.fault_point("fmi2DoStep/after-advance");
         self.time = t + h;
-        if let Some(sim) = &self.sim {
-            self.log_events(sim, before);
+        if let Some(cached) = &self.sim {
+            self.log_events(cached.get(), before);
         }
         Ok(Status::Ok)
     }
@@ -738,7 +766,7 @@ impl Instance {
             sim_state: if before {
                 None
             } else {
-                self.sim.as_ref().map(|s| s.state().clone())
+                self.sim.as_ref().map(|s| s.get().state().clone())
             },
         }
     }
@@ -754,16 +782,19 @@ impl Instance {
                 let reuse = self
                     .sim
                     .as_mut()
-                    .filter(|s| !poisoned && same_params(s.params(), &snap.params));
+                    .filter(|s| !poisoned && same_params(s.get().params(), &snap.params));
                 match reuse {
-                    Some(sim) => {
-                        sim.set_state(state.clone()).map_err(sim_failure)?;
+                    Some(cached) => {
+                        cached
+                            .get_mut()
+                            .set_state(state.clone())
+                            .map_err(sim_failure)?;
                         self.sim.take()
                     }
                     None => {
                         let mut sim = Simulator::new(snap.params.clone()).map_err(sim_failure)?;
                         sim.set_state(state.clone()).map_err(sim_failure)?;
-                        Some(sim)
+                        Some(Cached::new(sim))
                     }
                 }
             }
@@ -857,7 +888,12 @@ mod tests {
         inst.set(&[vr("static_friction_pos")], VarType::Real, |_| 0.01)
             .unwrap();
         assert_eq!(
-            inst.sim.as_ref().unwrap().params().static_friction_pos,
+            inst.sim
+                .as_ref()
+                .unwrap()
+                .get()
+                .params()
+                .static_friction_pos,
             0.01
         );
         assert!(inst.set(&[VR_OUTPUTS], VarType::Real, |_| 0.0).is_err());
@@ -886,5 +922,61 @@ mod tests {
             Snapshot::initial(),
             "a rejected restore changes nothing"
         );
+    }
+
+    /// Every output through `get`, all types, in table order.
+    fn read_outputs(inst: &mut Instance) -> Vec<u64> {
+        let mut got = Vec::new();
+        for v in crate::variables::outputs() {
+            inst.get(&[v.vr], v.ty, |_, x| got.push(x.to_bits()))
+                .unwrap();
+        }
+        got
+    }
+
+    /// The outputs of the instance's simulator, computed afresh.
+    fn fresh_outputs(inst: &Instance) -> Vec<u64> {
+        let o = inst.sim.as_ref().unwrap().get().outputs();
+        crate::variables::outputs()
+            .map(|v| match v.access {
+                Access::Output(get) => get(&o).to_bits(),
+                _ => unreachable!(),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn cached_outputs_follow_every_change_of_the_simulator() {
+        let mut inst = quiet();
+        inst.set(&[vr("impact_velocity")], VarType::Real, |_| -1.6)
+            .unwrap();
+        inst.enter_initialization_mode().unwrap();
+        let initial = read_outputs(&mut inst);
+        inst.exit_initialization_mode().unwrap();
+        assert_eq!(read_outputs(&mut inst), initial, "the same simulator");
+        assert_eq!(read_outputs(&mut inst), fresh_outputs(&inst));
+        let snap = inst.snapshot();
+        let mut t = 0.0;
+        for k in 0..40 {
+            inst.set(&[VR_HUB_TORQUE], VarType::Real, |_| 0.01 * f64::from(k % 7))
+                .unwrap();
+            inst.do_step(t, 0.01).unwrap();
+            t += 0.01;
+            let got = read_outputs(&mut inst);
+            assert_eq!(got, fresh_outputs(&inst), "after step {k}");
+            assert_ne!(got, initial);
+        }
+        inst.set(&[vr("static_friction_pos")], VarType::Real, |_| 1e-3)
+            .unwrap();
+        assert_eq!(read_outputs(&mut inst), fresh_outputs(&inst));
+        inst.restore(&snap).unwrap();
+        assert_eq!(read_outputs(&mut inst), initial, "after fmi2SetFMUstate");
+        // fmi2Reset restores the default impact velocity, -1.95 m/s
+        inst.reset().unwrap();
+        inst.enter_initialization_mode().unwrap();
+        assert_ne!(read_outputs(&mut inst), initial, "after fmi2Reset");
+        inst.set(&[vr("impact_velocity")], VarType::Real, |_| -1.6)
+            .unwrap();
+        assert_eq!(read_outputs(&mut inst), initial, "after a parameter change");
     }
 }

@@ -96,6 +96,47 @@ pub struct State {
     pub impacts: Vec<ImpactRecord>,
 }
 
+impl State {
+    /// Whether every number of the state, the event histories included, is finite (a state
+    /// with NaN or +-Inf can be neither stepped nor serialized).
+    pub fn is_finite(&self) -> bool {
+        let transitions = self.transitions.iter().flat_map(|t| [t.time, t.value]);
+        let impacts = self.impacts.iter().flat_map(|i| {
+            [
+                i.time,
+                i.sphere_velocity,
+                i.relative_velocity,
+                i.restitution,
+                i.impulse,
+                i.energy,
+            ]
+        });
+        self.motion_is_finite() && transitions.chain(impacts).all(f64::is_finite)
+    }
+
+    /// Whether the dynamic variables (every number but the event histories) are finite.
+    fn motion_is_finite(&self) -> bool {
+        let scalars = [
+            self.time,
+            self.theta,
+            self.theta_dot,
+            self.theta_ddot,
+            self.slip_dir,
+            self.hub_torque,
+            self.coulomb,
+            self.dissipated,
+            self.motor_work,
+            self.impact_energy,
+        ];
+        scalars
+            .iter()
+            .chain(&self.q)
+            .chain(&self.v)
+            .chain(&self.a)
+            .all(|x| x.is_finite())
+    }
+}
+
 /// One impact triggered during a run.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ImpactRecord {
@@ -293,6 +334,25 @@ impl Simulator {
         sim.consistent_acceleration();
         sim.initial_energy = sim.mechanical_energy();
         sim.check_break_away();
+        let d = sim.derived;
+        let derived = [
+            d.restitution,
+            d.contact_time,
+            d.pulse_duration,
+            d.impulse,
+            d.omega1,
+            d.omega2,
+            sim.initial_energy,
+        ];
+        if !sim.state.is_finite() || !derived.iter().all(|x| x.is_finite()) {
+            return Err(SimError::Numerical(format!(
+                "the parameters give a non-finite initial state (impact: restitution = {}, \
+                 impulse = {} N s, contact time = {} s; omega1 = {} rad/s); check \
+                 impact_velocity, sphere_mass, hertz_qk, hertz_A, hertz_B, delta1, delta2 and \
+                 the beam parameters",
+                d.restitution, d.impulse, d.contact_time, d.omega1
+            )));
+        }
         let dt = sim.params.internal_step;
         sim.factor(dt)?;
         Ok(sim)
@@ -352,24 +412,7 @@ impl Simulator {
                 s.q.len()
             )));
         }
-        let finite = [
-            s.time,
-            s.theta,
-            s.theta_dot,
-            s.theta_ddot,
-            s.slip_dir,
-            s.hub_torque,
-            s.coulomb,
-            s.dissipated,
-            s.motor_work,
-            s.impact_energy,
-        ]
-        .iter()
-        .chain(&s.q)
-        .chain(&s.v)
-        .chain(&s.a)
-        .all(|x| x.is_finite());
-        if !finite || s.slip_dir.abs() != 1.0 {
+        if !s.is_finite() || s.slip_dir.abs() != 1.0 {
             return Err(SimError::Argument("state holds non-finite values".into()));
         }
         self.state = s;
@@ -447,7 +490,7 @@ impl Simulator {
                 return Err(e);
             }
         }
-        if !self.state.theta.is_finite() || !self.state.q.iter().all(|x| x.is_finite()) {
+        if !self.state.motion_is_finite() {
             std::mem::swap(&mut self.state, &mut self.backup);
             return Err(SimError::Numerical("state became non-finite".into()));
         }
@@ -790,5 +833,22 @@ mod tests {
             .unwrap();
         b.advance(0.2, 0.02).unwrap();
         assert_eq!(format!("{:?}", out_a), format!("{:?}", b.outputs()));
+    }
+
+    #[test]
+    fn parameters_with_a_non_finite_initial_state_are_refused() {
+        // each value is in its range, but the impact's initial state overflows
+        for hertz_qk in [1e300, f64::MAX] {
+            let p = Params {
+                hertz_qk,
+                ..Params::default()
+            };
+            match Simulator::new(p) {
+                Err(SimError::Numerical(m)) => {
+                    assert!(m.contains("non-finite initial state"), "{m}")
+                }
+                other => panic!("hertz_qk = {hertz_qk}: {:?}", other.map(|s| s.outputs())),
+            }
+        }
     }
 }

@@ -98,6 +98,8 @@ fn bad_input_is_an_error_on_stderr() {
         vec!["impact", "--set", "nonsense=1"],
         vec!["impact", "--params", "/nonexistent/params.json"],
         vec!["sweep", "--v0=-1:0", "--out", "/dev/null"],
+        // in range one by one, but the initial state is not finite
+        vec!["simulate", "--set", "hertz_qk=1e300", "--out", "/dev/null"],
     ] {
         let out = flexarm(&args);
         assert!(!out.status.success(), "{args:?} should fail");
@@ -106,6 +108,9 @@ fn bad_input_is_an_error_on_stderr() {
     }
     let err = String::from_utf8(flexarm(&["impact", "--set", "L=-1"]).stderr).unwrap();
     assert!(err.contains("L = -1") && err.contains("> 0"), "{err}");
+    let args = ["simulate", "--set", "hertz_qk=1e300", "--out", "/dev/null"];
+    let err = String::from_utf8(flexarm(&args).stderr).unwrap();
+    assert!(err.contains("non-finite initial state"), "{err}");
 }
 
 #[test]

@@ -16,10 +16,16 @@ use std::time::Duration;
 /// NaN; fmi2ExitInitializationMode accepted it, and the FMU then could not read its own
 /// serialized state back ("invalid type: null, expected f64"). Now
 /// fmi2ExitInitializationMode refuses a non-finite initial state with fmi2Error, and
-/// fmi2SerializeFMUstate never writes bytes it cannot read back.
+/// fmi2SerializeFMUstate never writes bytes it cannot read back. The check is in the
+/// simulator (the CLI refuses these too) and covers the initial energy: v0 = 1e300 m/s gives a
+/// finite state whose kinetic energy overflows.
 #[test]
 fn a_non_finite_initial_state_is_refused_at_initialization() {
-    for (name, value) in [("hertz_qk", 1e300), ("hertz_qk", f64::MAX)] {
+    for (name, value) in [
+        ("hertz_qk", 1e300),
+        ("hertz_qk", f64::MAX),
+        ("impact_velocity", 1e300),
+    ] {
         let i = instantiate();
         assert_eq!(i.set_real(&[vr(name)], &[value]), OK);
         assert_eq!(i.setup(0.0, None), OK);
@@ -46,7 +52,7 @@ fn a_non_finite_initial_state_is_refused_at_initialization() {
 fn finite_extremes_still_initialize() {
     for (name, value) in [
         ("impact_velocity", 0.0),
-        ("impact_velocity", 1e300),
+        ("impact_velocity", 1e100),
         ("restitution_override", 1.0),
         ("hub_inertia", 0.0),
     ] {

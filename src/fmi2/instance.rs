@@ -169,7 +169,7 @@ impl Snapshot {
             ));
         }
         if let Some(st) = &self.sim_state {
-            if !state_is_finite(st) {
+            if !st.is_finite() {
                 return Err("an FMU state holds non-finite simulator values".into());
             }
             let nb = 2 * self.params.elements as usize;
@@ -225,65 +225,11 @@ fn sim_failure(e: SimError) -> Failure {
     error(e.to_string())
 }
 
-/// Whether every number of a simulator state is finite (a state with NaN or +-Inf can be
-/// neither stepped nor serialized).
-pub fn state_is_finite(s: &State) -> bool {
-    let scalars = [
-        s.time,
-        s.theta,
-        s.theta_dot,
-        s.theta_ddot,
-        s.slip_dir,
-        s.hub_torque,
-        s.coulomb,
-        s.dissipated,
-        s.motor_work,
-        s.impact_energy,
-    ];
-    let transitions = s.transitions.iter().flat_map(|t| [t.time, t.value]);
-    let impacts = s.impacts.iter().flat_map(|i| {
-        [
-            i.time,
-            i.sphere_velocity,
-            i.relative_velocity,
-            i.restitution,
-            i.impulse,
-            i.energy,
-        ]
-    });
-    scalars
-        .into_iter()
-        .chain(s.q.iter().copied())
-        .chain(s.v.iter().copied())
-        .chain(s.a.iter().copied())
-        .chain(transitions)
-        .chain(impacts)
-        .all(f64::is_finite)
-}
-
-/// A simulator for `params` whose initial state (the state after the impact) is finite:
-/// parameters that are each within range can still combine into an overflow (a Hertz
-/// stiffness of 1e300, say), which fmi2ExitInitializationMode must refuse, not simulate.
+/// A simulator for `params`; the core refuses parameters whose initial state is not finite
+/// (in range one by one but extreme together, e.g. a Hertz stiffness of 1e300), so
+/// fmi2ExitInitializationMode refuses them too.
 fn checked_simulator(params: &Params) -> Result<Simulator, Failure> {
-    let sim = Simulator::new(params.clone()).map_err(sim_failure)?;
-    let d = sim.derived();
-    let derived = [
-        d.restitution,
-        d.contact_time,
-        d.pulse_duration,
-        d.impulse,
-        d.omega1,
-        d.omega2,
-    ];
-    if !state_is_finite(sim.state()) || !derived.iter().all(|x| x.is_finite()) {
-        return Err(error(format!(
-            "the parameters give a non-finite initial state (impact: restitution = {}, \
-             impulse = {} N s, contact time = {} s; omega1 = {} rad/s); check impact_velocity, \
-             sphere_mass, hertz_qk, hertz_A, hertz_B, delta1, delta2 and the beam parameters",
-            d.restitution, d.impulse, d.contact_time, d.omega1
-        )));
-    }
-    Ok(sim)
+    Simulator::new(params.clone()).map_err(sim_failure)
 }
 
 /// Tolerance for matching a master's communication point with the FMU time.

@@ -145,11 +145,16 @@ fn many_instances_in_many_threads_match_one_by_one() {
 
 /// Every `static` item in src/, with why it is not shared mutable state. A new static fails
 /// this test until it is reviewed and added here.
-const REVIEWED_STATICS: [(&str, &str, &str); 4] = [
+const REVIEWED_STATICS: [(&str, &str, &str); 5] = [
     (
         "src/variables.rs",
         "static TABLE: LazyLock<Vec<Variable>>",
         "the variable table, built once on first use (thread-safe), immutable afterwards",
+    ),
+    (
+        "src/variables.rs",
+        "static INDEX: LazyLock<Vec<u16>>",
+        "the table's index by value reference, built once from TABLE, immutable afterwards",
     ),
     (
         "src/model_description.rs",
@@ -217,7 +222,7 @@ fn no_global_mutable_state_in_the_sources() {
     assert_eq!(found.len(), REVIEWED_STATICS.len(), "{found:?}");
 }
 
-/// The cdylib's writable data symbols of this crate are the two immutable-after-init tables.
+/// The cdylib's writable data symbols of this crate are the immutable-after-init tables.
 /// (The rest of .data/.bss belongs to std, faer/gemm/pulp CPU-feature caches and per-thread
 /// scratch, and memchr's dispatch pointers.)
 #[test]
@@ -238,11 +243,12 @@ fn the_library_writes_no_data_of_its_own() {
             (matches!(kind, "b" | "B" | "d" | "D") && name.starts_with("flexarm::")).then_some(name)
         })
         .collect();
-    // the release cdylib holds exactly the two tables; other profiles may keep more of the
-    // reviewed statics
+    // the release cdylib holds the tables; other profiles may keep more of the reviewed
+    // statics
     let reviewed = [
         "flexarm::model_description::XML",
         "flexarm::variables::TABLE",
+        "flexarm::variables::INDEX",
         "flexarm::package::documentation::DOC",
         "flexarm::plot::ensure_font::ONCE",
     ];

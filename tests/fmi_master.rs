@@ -3,346 +3,15 @@
 //! `libloading`, and checks the FMU against the library's own [`Simulator`], bit for bit.
 
 use flexarm::model_description::guid;
-use flexarm::variables::{VR_HUB_TORQUE, VarType, by_name, outputs};
+use flexarm::variables::{VR_HUB_TORQUE, VarType, outputs};
 use flexarm::{Params, Simulator};
 use fmi_sys::fmi2::*;
-use std::ffi::{CStr, CString, c_char, c_void};
-use std::path::PathBuf;
+use std::ffi::{CStr, CString, c_char};
 use std::ptr;
-use std::sync::{Mutex, OnceLock};
+use std::sync::Mutex;
 
-const OK: fmi2Status = fmi2Status_fmi2OK;
-const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
-const ERROR: fmi2Status = fmi2Status_fmi2Error;
-const WARNING: fmi2Status = fmi2Status_fmi2Warning;
-
-/// Every function a Co-Simulation FMU must export.
-const FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
-
-/// The cdylib of this build: next to the test executable (`deps/`) or one level up; the
-/// newest if both exist.
-fn library_path() -> PathBuf {
-    let exe = std::env::current_exe().expect("test executable path");
-    let deps = exe.parent().expect("test executable directory");
-    let candidates: Vec<PathBuf> = [Some(deps), deps.parent()]
-        .into_iter()
-        .flatten()
-        .map(|d| d.join("libflexarm.so"))
-        .filter(|p| p.exists())
-        .collect();
-    candidates
-        .into_iter()
-        .max_by_key(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok())
-        .unwrap_or_else(|| {
-            panic!(
-                "libflexarm.so not found next to {} or one level up; the crate must build a \
-                 cdylib (crate-type = [\"rlib\", \"cdylib\"])",
-                exe.display()
-            )
-        })
-}
-
-/// The loaded FMU binary, shared by all tests of this file.
-fn fmu() -> &'static Fmi2Binding {
-    static FMU: OnceLock<Fmi2Binding> = OnceLock::new();
-    FMU.get_or_init(|| {
-        let path = library_path();
-        // SAFETY: loading our own cdylib; its initialisers have no preconditions.
-        let lib = unsafe { libloading::Library::new(&path) }
-            .unwrap_or_else(|e| panic!("cannot load {}: {e}", path.display()));
-        // SAFETY: the symbols have the FMI 2.0 signatures (checked in the crate at compile
-        // time against the same fmi-sys types).
-        unsafe { Fmi2Binding::from_library(lib) }.expect("binding")
-    })
-}
-
-/// One logged message.
-#[derive(Clone, Debug)]
-struct Logged {
-    status: fmi2Status,
-    category: String,
-    message: String,
-}
-
-type Sink = Mutex<Vec<Logged>>;
-
-/// The master's logger. The C type is variadic (`const char* message, ...`), which stable
-/// Rust cannot define. The FMU always calls `logger(env, name, status, category, "%s", msg)`,
-/// so this fixed-argument function reads the format as the 5th and the string as the 6th
-/// argument: on x86_64 System V (and AArch64 Linux) variadic pointer arguments travel in the
-/// same registers as fixed ones, so the two signatures are call-compatible there.
-unsafe extern "C" fn logger(
-    env: fmi2ComponentEnvironment,
-    _instance: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: fmi2String,
-) {
-    // SAFETY: env is the Sink this test passed; the strings are NUL-terminated.
-    unsafe {
-        assert_eq!(
-            CStr::from_ptr(format),
-            c"%s",
-            "the FMU must log with format \"%s\""
-        );
-        let sink = &*(env as *const Sink);
-        sink.lock().unwrap().push(Logged {
-            status,
-            category: CStr::from_ptr(category).to_string_lossy().into_owned(),
-            message: CStr::from_ptr(message).to_string_lossy().into_owned(),
-        });
-    }
-}
-
-type FixedLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    fmi2String,
-);
-
-fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
-    // SAFETY: see `logger`: the fixed six-argument function is call-compatible with the
-    // variadic type for the FMU's `"%s", msg` calls on the supported targets.
-    let variadic = unsafe {
-        std::mem::transmute::<
-            FixedLogger,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(logger)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(variadic),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: sink as *const Sink as *mut c_void,
-    }
-}
-
-/// One FMU instance with its own log.
-struct Inst {
-    c: fmi2Component,
-    log: Box<Sink>,
-}
-
-impl Drop for Inst {
-    fn drop(&mut self) {
-        // SAFETY: c came from fmi2Instantiate and is freed once.
-        unsafe { fmu().fmi2FreeInstance(self.c) };
-    }
-}
-
-fn vr(name: &str) -> u32 {
-    by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-/// Instantiates with the given name, type and GUID; NULL gives `Err(log)`.
-fn try_instantiate(
-    name: Option<&CStr>,
-    ty: fmi2Type,
-    guid: &str,
-    logging_on: bool,
-) -> Result<Inst, Vec<Logged>> {
-    let log: Box<Sink> = Box::new(Mutex::new(Vec::new()));
-    let cb = callbacks(&log);
-    let guid = CString::new(guid).unwrap();
-    // SAFETY: valid strings and callbacks that outlive the instance (the Box is kept).
-    let c = unsafe {
-        fmu().fmi2Instantiate(
-            name.map_or(ptr::null(), CStr::as_ptr),
-            ty,
-            guid.as_ptr(),
-            c"file:///nonexistent/resources".as_ptr(),
-            &cb,
-            fmi2False as fmi2Boolean,
-            fmi2Boolean::from(logging_on),
-        )
-    };
-    if c.is_null() {
-        Err(log.lock().unwrap().clone())
-    } else {
-        Ok(Inst { c, log })
-    }
-}
-
-fn instantiate(logging_on: bool) -> Inst {
-    try_instantiate(Some(c"arm"), fmi2Type_fmi2CoSimulation, guid(), logging_on)
-        .expect("instantiate")
-}
-
-impl Inst {
-    fn logs(&self) -> Vec<Logged> {
-        self.log.lock().unwrap().clone()
-    }
-
-    fn clear_log(&self) {
-        self.log.lock().unwrap().clear();
-    }
-
-    /// Whether a message containing `text` was logged (and forgets the log).
-    fn logged(&self, text: &str) -> bool {
-        let found = self.logs().iter().any(|l| l.message.contains(text));
-        self.clear_log();
-        found
-    }
-
-    fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
-        unsafe {
-            fmu().fmi2SetupExperiment(
-                self.c,
-                fmi2False as i32,
-                0.0,
-                start,
-                fmi2Boolean::from(stop.is_some()),
-                stop.unwrap_or(0.0),
-            )
-        }
-    }
-
-    fn enter_init(&self) -> fmi2Status {
-        unsafe { fmu().fmi2EnterInitializationMode(self.c) }
-    }
-
-    fn exit_init(&self) -> fmi2Status {
-        unsafe { fmu().fmi2ExitInitializationMode(self.c) }
-    }
-
-    fn start(&self, start: f64) {
-        assert_eq!(self.setup(start, None), OK);
-        assert_eq!(self.enter_init(), OK);
-        assert_eq!(self.exit_init(), OK, "{:?}", self.logs());
-    }
-
-    fn set_real(&self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
-        unsafe { fmu().fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
-    }
-
-    fn set_int(&self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
-        unsafe { fmu().fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
-    }
-
-    fn get_real(&self, vrs: &[u32]) -> Result<Vec<f64>, fmi2Status> {
-        let mut v = vec![f64::NAN; vrs.len()];
-        let s = unsafe { fmu().fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
-        if s == OK { Ok(v) } else { Err(s) }
-    }
-
-    fn get_int(&self, vrs: &[u32]) -> Result<Vec<i32>, fmi2Status> {
-        let mut v = vec![-1; vrs.len()];
-        let s = unsafe { fmu().fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
-        if s == OK { Ok(v) } else { Err(s) }
-    }
-
-    fn get_bool(&self, vrs: &[u32]) -> Result<Vec<i32>, fmi2Status> {
-        let mut v = vec![-1; vrs.len()];
-        let s = unsafe { fmu().fmi2GetBoolean(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
-        if s == OK { Ok(v) } else { Err(s) }
-    }
-
-    fn do_step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmu().fmi2DoStep(self.c, t, h, fmi2True as i32) }
-    }
-
-    /// Every output as f64 bits, in table order.
-    fn outputs(&self) -> Vec<u64> {
-        outputs()
-            .map(|v| match v.ty {
-                VarType::Real => self.get_real(&[v.vr]).unwrap()[0].to_bits(),
-                VarType::Integer => self.get_int(&[v.vr]).unwrap()[0] as u64,
-                VarType::Boolean => self.get_bool(&[v.vr]).unwrap()[0] as u64,
-            })
-            .collect()
-    }
-
-    fn get_state(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = ptr::null_mut();
-        assert_eq!(unsafe { fmu().fmi2GetFMUstate(self.c, &mut s) }, OK);
-        assert!(!s.is_null());
-        s
-    }
-
-    fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
-        unsafe { fmu().fmi2SetFMUstate(self.c, s) }
-    }
-
-    fn free_state(&self, mut s: fmi2FMUstate) {
-        assert_eq!(unsafe { fmu().fmi2FreeFMUstate(self.c, &mut s) }, OK);
-        assert!(s.is_null());
-    }
-
-    fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
-        let mut n = 0usize;
-        assert_eq!(
-            unsafe { fmu().fmi2SerializedFMUstateSize(self.c, s, &mut n) },
-            OK
-        );
-        let mut buf = vec![0u8; n];
-        let st =
-            unsafe { fmu().fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast::<c_char>(), n) };
-        assert_eq!(st, OK);
-        buf
-    }
-
-    fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
-        let mut s: fmi2FMUstate = ptr::null_mut();
-        let st = unsafe {
-            fmu().fmi2DeSerializeFMUstate(
-                self.c,
-                bytes.as_ptr().cast::<c_char>(),
-                bytes.len(),
-                &mut s,
-            )
-        };
-        if st == OK { Ok(s) } else { Err(st) }
-    }
-}
+mod abi;
+use abi::*;
 
 /// The library's outputs as f64 bits, in the same order as [`Inst::outputs`].
 fn library_outputs(sim: &Simulator) -> Vec<u64> {
@@ -358,18 +27,6 @@ fn library_outputs(sim: &Simulator) -> Vec<u64> {
             }
         })
         .collect()
-}
-
-/// A schedule of (step size, hub torque) with varying steps, including partial internal
-/// steps and a master's drifted step.
-fn schedule() -> Vec<(f64, f64)> {
-    let mut s = Vec::new();
-    for i in 0..60 {
-        let h = [1e-3, 2.5e-3, 7e-4, 0.009999999999999787, 0.02][i % 5];
-        let tau = [0.0, 0.03, -0.08, 0.15, 0.0, -0.2][i % 6];
-        s.push((h, tau));
-    }
-    s
 }
 
 #[test]
@@ -390,7 +47,7 @@ fn all_34_functions_are_exported() {
 
 #[test]
 fn outputs_are_bit_identical_to_the_library() {
-    let inst = instantiate(true);
+    let inst = instantiate_logging();
     // parameters of every kind, set in the instantiated state and in initialization mode
     assert_eq!(inst.set_real(&[vr("viscous_friction")], &[0.008]), OK);
     assert_eq!(inst.set_int(&[vr("elements")], &[10]), OK);
@@ -425,7 +82,7 @@ fn outputs_are_bit_identical_to_the_library() {
 
     let mut t = 0.5;
     let mut transitions = 0;
-    for (h, tau) in schedule() {
+    for (h, tau) in schedule(60) {
         assert_eq!(inst.set_real(&[VR_HUB_TORQUE], &[tau]), OK);
         assert_eq!(inst.do_step(t, h), OK, "{:?}", inst.logs());
         sim.advance(h, tau).unwrap();
@@ -459,9 +116,9 @@ fn outputs_are_bit_identical_to_the_library() {
 
 #[test]
 fn fmu_state_and_serialization_continue_bit_identically() {
-    let inst = instantiate(false);
-    inst.start(0.0);
-    let sched = schedule();
+    let inst = instantiate();
+    inst.start(0.0, None);
+    let sched = schedule(60);
     let mut t = 0.0;
     for &(h, tau) in &sched[..20] {
         inst.set_real(&[VR_HUB_TORQUE], &[tau]);
@@ -494,7 +151,7 @@ fn fmu_state_and_serialization_continue_bit_identically() {
 
     // serialize and restore in a fresh instance (still in the instantiated state)
     let bytes = inst.serialize(state);
-    let other = instantiate(false);
+    let other = instantiate();
     let restored = other.deserialize(&bytes).unwrap();
     assert_eq!(other.set_state(restored), OK);
     assert_eq!(run(&other, t_saved), first);
@@ -541,7 +198,7 @@ fn fmu_state_and_serialization_continue_bit_identically() {
 
 #[test]
 fn state_from_initialization_mode_restores_initialization_mode() {
-    let inst = instantiate(false);
+    let inst = instantiate();
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(inst.set_real(&[vr("zeta1")], &[0.002]), OK);
     let s = inst.get_state();
@@ -566,11 +223,11 @@ fn state_from_initialization_mode_restores_initialization_mode() {
 
 #[test]
 fn two_instances_run_side_by_side_and_in_threads() {
-    let a = instantiate(false);
-    let b = instantiate(false);
+    let a = instantiate();
+    let b = instantiate();
     assert_eq!(b.set_real(&[vr("viscous_friction")], &[0.008]), OK);
-    a.start(0.0);
-    b.start(0.0);
+    a.start(0.0, None);
+    b.start(0.0, None);
     let mut sa = Simulator::new(Params::default()).unwrap();
     let mut sb = Simulator::new(Params {
         viscous_friction: 0.008,
@@ -578,7 +235,7 @@ fn two_instances_run_side_by_side_and_in_threads() {
     })
     .unwrap();
     let mut t = 0.0;
-    for (h, tau) in schedule().into_iter().take(30) {
+    for (h, tau) in schedule(60).into_iter().take(30) {
         a.set_real(&[VR_HUB_TORQUE], &[tau]);
         b.set_real(&[VR_HUB_TORQUE], &[-tau]);
         assert_eq!(a.do_step(t, h), OK);
@@ -594,10 +251,10 @@ fn two_instances_run_side_by_side_and_in_threads() {
     let threads: Vec<_> = (0..4)
         .map(|k| {
             std::thread::spawn(move || {
-                let inst = instantiate(false);
+                let inst = instantiate();
                 let v0 = -1.0 - 0.25 * k as f64;
                 assert_eq!(inst.set_real(&[vr("impact_velocity")], &[v0]), OK);
-                inst.start(0.0);
+                inst.start(0.0, None);
                 let mut sim = Simulator::new(Params {
                     impact_velocity: v0,
                     ..Params::default()
@@ -620,7 +277,7 @@ fn two_instances_run_side_by_side_and_in_threads() {
 
 #[test]
 fn wrong_call_order_is_an_error_and_reset_recovers() {
-    let inst = instantiate(false);
+    let inst = instantiate();
     // every illegal call is an fmi2Error naming the function, and puts the instance into
     // the error state (FMI 2.0 section 2.1.3), from which fmi2Reset recovers
     let illegal: [(&str, &dyn Fn() -> fmi2Status); 5] = [
@@ -653,10 +310,10 @@ fn wrong_call_order_is_an_error_and_reset_recovers() {
         "SetupExperiment only when instantiated"
     );
     assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
-    inst.start(0.0);
+    inst.start(0.0, None);
     assert_eq!(inst.enter_init(), ERROR);
     assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
-    inst.start(0.0);
+    inst.start(0.0, None);
     assert_eq!(inst.do_step(0.0, 1e-3), OK);
     assert_eq!(unsafe { fmu().fmi2Terminate(inst.c) }, OK);
     assert!(
@@ -673,7 +330,7 @@ fn wrong_call_order_is_an_error_and_reset_recovers() {
     assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
     assert_eq!(inst.set_real(&[vr("L")], &[0.5]), OK);
     assert_eq!(unsafe { fmu().fmi2Reset(inst.c) }, OK);
-    inst.start(0.0);
+    inst.start(0.0, None);
     assert_eq!(inst.get_real(&[vr("L")]).unwrap(), vec![0.7652]);
     let sim = Simulator::new(Params::default()).unwrap();
     assert_eq!(inst.outputs(), library_outputs(&sim));
@@ -687,7 +344,7 @@ fn wrong_call_order_is_an_error_and_reset_recovers() {
 
 #[test]
 fn bad_values_are_discarded_and_change_nothing() {
-    let inst = instantiate(false);
+    let inst = instantiate();
     let l = vr("L");
     // a value outside its range is discarded (fmi2Discard): nothing is set, the instance
     // stays usable
@@ -797,21 +454,21 @@ fn bad_values_are_discarded_and_change_nothing() {
 
 #[test]
 fn stop_time_is_enforced() {
-    let inst = instantiate(false);
+    let inst = instantiate();
     assert_eq!(inst.setup(0.0, Some(0.01)), OK);
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(inst.exit_init(), OK);
     assert_eq!(inst.do_step(0.0, 0.009999999999999787), OK);
     assert_eq!(inst.do_step(0.009999999999999787, 0.001), ERROR);
     assert!(inst.logged("stopTime"));
-    let bad = instantiate(false);
+    let bad = instantiate();
     assert_eq!(bad.setup(1.0, Some(0.5)), ERROR);
     assert_eq!(bad.setup(f64::NAN, None), ERROR);
 }
 
 #[test]
 fn instantiate_checks_its_arguments() {
-    let e = try_instantiate(Some(c"arm"), fmi2Type_fmi2CoSimulation, "{wrong}", false)
+    let e = try_instantiate(Some(c"arm"), fmi2Type_fmi2CoSimulation, "{wrong}")
         .err()
         .expect("a wrong GUID gives NULL");
     assert!(
@@ -819,15 +476,15 @@ fn instantiate_checks_its_arguments() {
             .any(|l| l.message.contains("GUID") && l.status == ERROR),
         "{e:?}"
     );
-    let e = try_instantiate(Some(c"arm"), fmi2Type_fmi2ModelExchange, guid(), false)
+    let e = try_instantiate(Some(c"arm"), fmi2Type_fmi2ModelExchange, guid())
         .err()
         .expect("Model Exchange gives NULL");
     assert!(
         e.iter().any(|l| l.message.contains("Co-Simulation")),
         "{e:?}"
     );
-    assert!(try_instantiate(None, fmi2Type_fmi2CoSimulation, guid(), false).is_err());
-    assert!(try_instantiate(Some(c""), fmi2Type_fmi2CoSimulation, guid(), false).is_err());
+    assert!(try_instantiate(None, fmi2Type_fmi2CoSimulation, guid()).is_err());
+    assert!(try_instantiate(Some(c""), fmi2Type_fmi2CoSimulation, guid()).is_err());
     let g = CString::new(guid()).unwrap();
     let c = unsafe {
         fmu().fmi2Instantiate(
@@ -864,8 +521,8 @@ fn unsupported_functions_say_so() {
     // each unsupported call is an fmi2Error and puts the instance into the error state, so
     // every check starts from a fresh, initialized instance
     let started = || {
-        let inst = instantiate(false);
-        inst.start(0.0);
+        let inst = instantiate();
+        inst.start(0.0, None);
         inst
     };
     let inst = started();
@@ -921,7 +578,7 @@ fn unsupported_functions_say_so() {
 
 #[test]
 fn debug_logging_follows_the_categories() {
-    let inst = instantiate(false);
+    let inst = instantiate();
     // errors are logged by default, events are not
     assert_eq!(inst.do_step(0.0, 1e-3), ERROR);
     let logs = inst.logs();
@@ -936,7 +593,7 @@ fn debug_logging_follows_the_categories() {
         OK,
         "out of the error state"
     );
-    inst.start(0.0);
+    inst.start(0.0, None);
     assert!(
         inst.logs().is_empty(),
         "logEvents is off: {:?}",

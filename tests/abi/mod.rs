@@ -1,6 +1,7 @@
 //! A small FMI 2.0 master through the C ABI, shared by the robustness, state, concurrency,
 //! fuzz-regression and long-run tests: loads the cdylib `libflexarm.so` of this build with
-//! `libloading` (as tests/fmi_master.rs does) and wraps one instance with a collecting logger.
+//! `libloading` and wraps one instance with a collecting logger. tests/fmi_master.rs uses it
+//! too.
 //!
 //! Each test binary uses a different subset of these helpers.
 #![allow(dead_code)]
@@ -20,6 +21,44 @@ pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
 pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
+
+/// Every function a Co-Simulation FMU must export.
+pub const FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
 
 /// The cdylib of this build: next to the test executable (`deps/`) or one level up; the
 /// newest if both exist.
@@ -192,6 +231,16 @@ impl Drop for Inst {
 
 /// Instantiates with the given name, type and GUID; NULL gives `Err(log)`.
 pub fn try_instantiate(name: Option<&CStr>, ty: fmi2Type, guid: &str) -> Result<Inst, Vec<Logged>> {
+    try_instantiate_logging(name, ty, guid, false)
+}
+
+/// [`try_instantiate`] with fmi2Instantiate's `loggingOn`.
+pub fn try_instantiate_logging(
+    name: Option<&CStr>,
+    ty: fmi2Type,
+    guid: &str,
+    logging_on: bool,
+) -> Result<Inst, Vec<Logged>> {
     let log: Box<Sink> = Box::new(Mutex::new(Vec::new()));
     let cb = callbacks(&log);
     let guid = CString::new(guid).unwrap();
@@ -204,7 +253,7 @@ pub fn try_instantiate(name: Option<&CStr>, ty: fmi2Type, guid: &str) -> Result<
             c"file:///nonexistent/resources".as_ptr(),
             &cb,
             fmi2False as fmi2Boolean,
-            fmi2False as fmi2Boolean,
+            fmi2Boolean::from(logging_on),
         )
     };
     if c.is_null() {
@@ -218,6 +267,12 @@ pub fn instantiate() -> Inst {
     try_instantiate(Some(c"arm"), fmi2Type_fmi2CoSimulation, guid()).expect("instantiate")
 }
 
+/// [`instantiate`] with logging on (every category).
+pub fn instantiate_logging() -> Inst {
+    try_instantiate_logging(Some(c"arm"), fmi2Type_fmi2CoSimulation, guid(), true)
+        .expect("instantiate")
+}
+
 impl Inst {
     pub fn logs(&self) -> Vec<Logged> {
         self.log.lock().unwrap().clone()
@@ -225,6 +280,13 @@ impl Inst {
 
     pub fn clear_log(&self) {
         self.log.lock().unwrap().clear();
+    }
+
+    /// Whether a message containing `text` was logged (and forgets the log).
+    pub fn logged(&self, text: &str) -> bool {
+        let found = self.logs().iter().any(|l| l.message.contains(text));
+        self.clear_log();
+        found
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {

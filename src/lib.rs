@@ -9,6 +9,7 @@ pub mod beam;
 pub mod fmi2;
 pub mod friction;
 pub mod impact;
+pub mod modal;
 pub mod model_description;
 pub mod modes;
 pub mod newmark;

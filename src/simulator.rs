@@ -5,7 +5,11 @@
 //! **slipping** (all 2N+1 DOFs). Both Newmark effective matrices share the banded beam block
 //! S_BB = M_BB + gamma dt C_BB + beta dt^2 K_BB; slipping adds one dense hub row and column,
 //! solved by a Schur complement (see [`crate::band::ArrowSolver`]). Factorisations are cached
-//! per step size, so a step costs O(N).
+//! per step size, so a step costs O(N). For models of at most [`MODAL_MAX_DOFS`] beam DOFs
+//! an `advance` of enough steps runs them in clamped modal coordinates instead
+//! ([`crate::modal`]: the same Newmark recurrence, in which both matrices are diagonal or an
+//! arrow with a diagonal block); results agree with the banded path to round-off
+//! (`tests/dense_reference.rs`), [`Simulator::set_modal_stepping`] switches it off.
 //!
 //! Energy bookkeeping uses the trapezoidal identity of average-acceleration Newmark: over a
 //! step, Delta(1/2 v^T M v + 1/2 q^T K q) = dt vbar^T (Fbar - C vbar) exactly, with vbar, Fbar
@@ -18,8 +22,9 @@ use crate::band::{ArrowSolver, dot};
 use crate::beam::BeamModel;
 use crate::friction::{Friction, Transition, TransitionKind};
 use crate::impact::{Impact, modal_impact};
+use crate::modal::{MODAL_MAX_DOFS, ModalBasis, ModalState, ModalStep};
 use crate::modes::{Hub, Modes, modes};
-use crate::newmark::{Newmark, StepMatrix, split_interval};
+use crate::newmark::{Newmark, StepMatrix, StepSums, split_interval};
 use crate::params::{ParamError, Params};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -94,6 +99,12 @@ pub struct State {
     pub impact_energy: f64,
     /// Every triggered impact so far.
     pub impacts: Vec<ImpactRecord>,
+    /// The beam's clamped modal coordinates eta, eta', eta'' (see [`crate::modal`]) when the
+    /// last steps ran in modal coordinates and nothing has changed q, v, a since; empty
+    /// otherwise. q, v, a are then computed from them, and the next modal steps continue from
+    /// them instead of from q, v, a, so a saved and restored state continues bit-identically.
+    #[serde(default)]
+    pub modal: Vec<f64>,
 }
 
 impl State {
@@ -128,12 +139,11 @@ impl State {
             self.motor_work,
             self.impact_energy,
         ];
-        scalars
-            .iter()
-            .chain(&self.q)
-            .chain(&self.v)
-            .chain(&self.a)
-            .all(|x| x.is_finite())
+        // no early exit, so that the loops vectorise (this runs after every `advance`)
+        let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
+        [&scalars[..], &self.q, &self.v, &self.a, &self.modal]
+            .into_iter()
+            .fold(true, |ok, x| ok & finite(x))
     }
 }
 
@@ -233,6 +243,18 @@ struct StepFactor {
     /// Stuck: S_BB; slipping: [[M_JJ + gamma dt Fv, M_JB], [M_JB^T, S_BB]] (see
     /// [`StepMatrix`]).
     mat: StepMatrix,
+    /// The same matrices in modal coordinates (when the simulator has a modal basis).
+    modal: Option<ModalStep>,
+}
+
+/// What a step leaves for the stick/slip state machine to check.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Check {
+    Nothing,
+    /// Stuck, and tau_drive (N m) exceeds a static limit.
+    BreakAway(f64),
+    /// Slipping, and the hub is slow enough for the stick test.
+    Stick,
 }
 
 /// How many step sizes keep their factors (the internal step, a master's last partial step,
@@ -253,6 +275,13 @@ pub struct Simulator {
     /// accelerations.
     mass: ArrowSolver,
     factors: Vec<StepFactor>,
+    /// All clamped modes, for stepping in modal coordinates (models of at most
+    /// [`MODAL_MAX_DOFS`] beam DOFs), see [`crate::modal`].
+    modal: Option<ModalBasis>,
+    /// Whether `advance` may use the modal basis (on by default; off to compare the paths).
+    modal_enabled: bool,
+    /// Modal coordinates during a run of modal steps (scratch).
+    modal_state: ModalState,
     state: State,
     initial_energy: f64,
     // scratch
@@ -310,8 +339,21 @@ impl Simulator {
             impact_trigger: false,
             impact_energy: 0.0,
             impacts: Vec::new(),
+            modal: Vec::new(),
         };
+        let modal = if nb <= MODAL_MAX_DOFS {
+            Some(ModalBasis::new(&model).map_err(SimError::Numerical)?)
+        } else {
+            None
+        };
+        let modal_state = modal.as_ref().map(|b| b.state()).unwrap_or_default();
+        // room for the modal coordinates in the state and its backup: no allocation later
+        let mut state = state;
+        state.modal = Vec::with_capacity(modal.as_ref().map_or(0, ModalBasis::packed_len));
         let mut sim = Self {
+            modal,
+            modal_enabled: true,
+            modal_state,
             friction: Friction::new(&params),
             newmark: Newmark {
                 gamma: params.newmark_gamma,
@@ -331,6 +373,7 @@ impl Simulator {
             t1: vec![0.0; nb],
             v_old: vec![0.0; nb],
         };
+        sim.backup.modal.reserve(sim.state.modal.capacity());
         sim.consistent_acceleration();
         sim.initial_energy = sim.mechanical_energy();
         sim.check_break_away();
@@ -412,11 +455,30 @@ impl Simulator {
                 s.q.len()
             )));
         }
+        let packed = self.modal.as_ref().map_or(0, ModalBasis::packed_len);
+        if !s.modal.is_empty() && s.modal.len() != packed {
+            return Err(SimError::Argument(format!(
+                "state has {} modal coordinates, the model {packed}",
+                s.modal.len()
+            )));
+        }
         if !s.is_finite() || s.slip_dir.abs() != 1.0 {
             return Err(SimError::Argument("state holds non-finite values".into()));
         }
         self.state = s;
         Ok(())
+    }
+
+    /// Whether `advance` steps in modal coordinates when that is cheaper (the default). Off,
+    /// every step is the banded solve; the two agree to round-off (`tests/dense_reference.rs`).
+    /// For comparisons and benchmarks.
+    pub fn set_modal_stepping(&mut self, on: bool) {
+        self.modal_enabled = on;
+    }
+
+    /// Whether the model has a modal basis (at most [`MODAL_MAX_DOFS`] beam DOFs).
+    pub fn has_modal_basis(&self) -> bool {
+        self.modal.is_some()
     }
 
     /// Changes a tunable parameter (friction limits and stick thresholds) mid-run.
@@ -483,11 +545,23 @@ impl Simulator {
         }
         let dt = self.params.internal_step;
         let (n, last) = split_interval(h, dt);
-        for i in 0..n {
-            let step = if i + 1 == n { last } else { dt };
-            if let Err(e) = self.step(step) {
-                std::mem::swap(&mut self.state, &mut self.backup);
-                return Err(e);
+        let mut i = 0;
+        while i < n {
+            let done = if self.modal_enabled
+                && self.modal.is_some()
+                && crate::modal::worth_it(n - i, self.model.nb())
+            {
+                self.modal_steps(n - i, dt, last)
+            } else {
+                let step = if i + 1 == n { last } else { dt };
+                self.step(step).map(|()| 1)
+            };
+            match done {
+                Ok(k) => i += k,
+                Err(e) => {
+                    std::mem::swap(&mut self.state, &mut self.backup);
+                    return Err(e);
+                }
             }
         }
         if !self.state.motion_is_finite() {
@@ -592,11 +666,18 @@ impl Simulator {
             return Ok(i);
         }
         let mat = StepMatrix::new(&self.newmark, &self.model, dt).map_err(SimError::Numerical)?;
+        let modal = match &self.modal {
+            Some(b) => Some(
+                b.step_matrix(&self.newmark, self.model.m_jj, self.model.fv, dt)
+                    .map_err(SimError::Numerical)?,
+            ),
+            None => None,
+        };
         if self.factors.len() == FACTOR_CACHE {
             // keep the internal step's factor (slot 0) and replace the oldest of the others
             self.factors.remove(1);
         }
-        self.factors.push(StepFactor { dt, mat });
+        self.factors.push(StepFactor { dt, mat, modal });
         Ok(self.factors.len() - 1)
     }
 
@@ -615,6 +696,7 @@ impl Simulator {
     /// Accelerations consistent with the current q, v and loads (M a = F - C v - K q).
     fn consistent_acceleration(&mut self) {
         let s = &mut self.state;
+        s.modal.clear();
         Self::elastic_residual(&self.model, &s.q, &s.v, &mut self.r, &mut self.t1);
         if s.stuck {
             self.mass.block.solve_in_place(&mut self.r);
@@ -696,6 +778,7 @@ impl Simulator {
             s.coulomb = 0.0;
             // self.r holds the stuck configuration's consistent acceleration
             s.a.copy_from_slice(&self.r);
+            s.modal.clear();
         }
     }
 
@@ -703,27 +786,100 @@ impl Simulator {
     /// The beam block runs in two fused sweeps ([`Newmark::fused_step`]); no allocation.
     fn step(&mut self, dt: f64) -> Result<(), SimError> {
         let fi = self.factor(dt)?;
-        let nm = self.newmark;
-        let model = &self.model;
+        let (w_old, coulomb_old, hub) = self.predict_hub(dt);
         let mat = &self.factors[fi].mat;
+        let s = &mut self.state;
+        s.modal.clear();
+        let (x_theta, sums) =
+            self.newmark
+                .fused_step(dt, mat, hub, &mut s.q, &mut s.v, &mut s.a, &mut self.v_old);
+        let check = self.finish_step(dt, x_theta, sums, w_old, coulomb_old);
+        self.transition(check);
+        Ok(())
+    }
+
+    /// Up to `remaining` steps (of `dt`, the last one of `last`) in modal coordinates
+    /// ([`crate::modal`]): enters the modal basis, steps until the steps are done or the
+    /// stick/slip state machine has something to check, leaves the basis and runs the check
+    /// on the physical state. Returns the number of steps taken (at least 1); no allocation.
+    fn modal_steps(&mut self, remaining: u64, dt: f64, last: f64) -> Result<u64, SimError> {
+        let basis = self.modal.as_ref().expect("modal basis");
+        let s = &self.state;
+        if s.modal.len() == basis.packed_len() {
+            // q, v, a came from these coordinates and nothing has changed them since
+            self.modal_state.load(&s.modal);
+        } else {
+            basis.enter(&s.q, &s.v, &s.a, &mut self.modal_state);
+        }
+        let mut done = 0;
+        let mut check = Check::Nothing;
+        let mut failure = None;
+        while done < remaining {
+            let step = if done + 1 == remaining { last } else { dt };
+            let fi = match self.factor(step) {
+                Ok(fi) => fi,
+                Err(e) => {
+                    failure = Some(e);
+                    break;
+                }
+            };
+            let (w_old, coulomb_old, hub) = self.predict_hub(step);
+            let basis = self.modal.as_ref().expect("modal basis");
+            let ms = self.factors[fi].modal.as_ref().expect("modal factor");
+            let (x_theta, sums) = basis.step(&self.newmark, step, ms, hub, &mut self.modal_state);
+            check = self.finish_step(step, x_theta, sums, w_old, coulomb_old);
+            done += 1;
+            if check != Check::Nothing {
+                break;
+            }
+        }
+        if let Some(e) = failure {
+            return Err(e);
+        }
+        let basis = self.modal.as_ref().expect("modal basis");
+        let s = &mut self.state;
+        self.modal_state.store(&mut s.modal);
+        basis.leave(&mut self.modal_state, &mut s.q, &mut s.v, &mut s.a);
+        self.transition(check);
+        Ok(done)
+    }
+
+    /// The hub's predictor (slipping): returns theta' and the Coulomb torque at the start of
+    /// the step, and the hub row's right-hand side (None when stuck).
+    fn predict_hub(&mut self, dt: f64) -> (f64, f64, Option<f64>) {
         let s = &mut self.state;
         let w_old = s.theta_dot;
         let coulomb_old = s.coulomb;
         let hub = if s.stuck {
             None
         } else {
-            nm.predict1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
+            self.newmark
+                .predict1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
             // Coulomb sign from the speed at the start of the step (explicit in the sign)
             s.coulomb = self.friction.coulomb(w_old, s.slip_dir);
-            Some(s.hub_torque + s.coulomb - model.fv * s.theta_dot)
+            Some(s.hub_torque + s.coulomb - self.model.fv * s.theta_dot)
         };
-        let (x_theta, sums) =
-            nm.fused_step(dt, mat, hub, &mut s.q, &mut s.v, &mut s.a, &mut self.v_old);
-        // energy bookkeeping with step averages: vbar^T C vbar from the backward sweep
+        (w_old, coulomb_old, hub)
+    }
+
+    /// After the beam block's step: the hub's corrector, the energy bookkeeping with step
+    /// averages (vbar^T C vbar from the step's sums), time and step count; returns what the
+    /// stick/slip state machine must check.
+    fn finish_step(
+        &mut self,
+        dt: f64,
+        x_theta: f64,
+        sums: StepSums,
+        w_old: f64,
+        coulomb_old: f64,
+    ) -> Check {
+        let model = &self.model;
+        let s = &mut self.state;
         let mut diss = sums.damping_power;
         if !s.stuck {
             s.theta_ddot = x_theta;
-            nm.correct1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
+            self.newmark
+                .correct1(dt, &mut s.theta, &mut s.theta_dot, s.theta_ddot);
             let wbar = 0.5 * (w_old + s.theta_dot);
             diss += model.fv * wbar * wbar - wbar * 0.5 * (coulomb_old + s.coulomb);
             s.motor_work += dt * wbar * s.hub_torque;
@@ -733,14 +889,28 @@ impl Simulator {
         s.steps += 1;
         if s.stuck {
             let tau_drive = s.hub_torque - sums.m_jb_a;
-            self.break_away_at(tau_drive);
+            if self.friction.breaks_away(tau_drive).is_some() {
+                return Check::BreakAway(tau_drive);
+            }
         } else {
             if s.theta_dot != 0.0 {
                 s.slip_dir = s.theta_dot.signum();
             }
-            self.check_stick();
+            // `check_stick` returns at once for a faster hub
+            if s.theta_dot.abs() < self.friction.w_stick {
+                return Check::Stick;
+            }
         }
-        Ok(())
+        Check::Nothing
+    }
+
+    /// Runs a check of [`Simulator::finish_step`] on the (physical) state.
+    fn transition(&mut self, check: Check) {
+        match check {
+            Check::Nothing => {}
+            Check::BreakAway(tau_drive) => self.break_away_at(tau_drive),
+            Check::Stick => self.check_stick(),
+        }
     }
 }
 
@@ -766,6 +936,7 @@ fn copy_state(dst: &mut State, src: &State) {
         impact_trigger,
         impact_energy,
         impacts,
+        modal,
     } = src;
     dst.time = *time;
     dst.theta = *theta;
@@ -785,6 +956,7 @@ fn copy_state(dst: &mut State, src: &State) {
     dst.impact_trigger = *impact_trigger;
     dst.impact_energy = *impact_energy;
     dst.impacts.clone_from(impacts);
+    dst.modal.clone_from(modal);
 }
 
 /// Damping ratios of the modes used in the impact response: zeta1, zeta2, zeta3 from the
@@ -850,5 +1022,77 @@ mod tests {
                 other => panic!("hertz_qk = {hertz_qk}: {:?}", other.map(|s| s.outputs())),
             }
         }
+    }
+
+    /// The modal and the banded path through the stick/slip state machine and a triggered
+    /// impact: the same events at the same steps, and states that agree to the modal
+    /// tolerance of `tests/dense_reference.rs` (6e-9 of the largest value, slipping).
+    #[test]
+    fn modal_and_banded_paths_agree_through_transitions_and_impacts() {
+        let run = |modal: bool| {
+            let mut sim = Simulator::new(Params::default()).unwrap();
+            sim.set_modal_stepping(modal);
+            let mut hist = Vec::new();
+            for k in 0..8000 {
+                let t = k as f64 * 1e-3;
+                let inputs = Inputs {
+                    hub_torque: if k < 4000 {
+                        0.0
+                    } else {
+                        0.08 * (2.0 * std::f64::consts::PI * 2.0 * t).sin()
+                    },
+                    impact_trigger: k >= 6000,
+                    impact_sphere_velocity: -1.2,
+                };
+                sim.advance_inputs(1e-3, &inputs).unwrap();
+                let o = sim.outputs();
+                hist.push([
+                    o.hub_angle,
+                    o.hub_speed,
+                    o.tip_deflection,
+                    o.mechanical_energy,
+                ]);
+            }
+            (sim, hist)
+        };
+        let ((a, ha), (b, hb)) = (run(true), run(false));
+        let kinds = |s: &Simulator| {
+            s.transitions()
+                .iter()
+                .map(|t| (t.kind, t.time.to_bits()))
+                .collect::<Vec<_>>()
+        };
+        assert!(a.transitions().len() > 4, "{}", a.transitions().len());
+        assert_eq!(
+            kinds(&a),
+            kinds(&b),
+            "the same transitions at the same steps"
+        );
+        assert_eq!(a.state().impacts.len(), 1);
+        assert_eq!(a.state().impacts.len(), b.state().impacts.len());
+        for c in 0..4 {
+            let scale = hb.iter().fold(0.0f64, |m, r| m.max(r[c].abs()));
+            let worst = ha
+                .iter()
+                .zip(&hb)
+                .fold(0.0f64, |m, (x, y)| m.max((x[c] - y[c]).abs()));
+            println!("column {c}: {:.2e} of the largest value", worst / scale);
+            assert!(worst <= 6e-9 * scale, "column {c}: {worst:e} of {scale:e}");
+        }
+    }
+
+    #[test]
+    fn a_state_with_modal_coordinates_of_another_size_is_refused() {
+        let mut sim = Simulator::new(Params::default()).unwrap();
+        sim.advance(1e-3, 0.0).unwrap();
+        let mut s = sim.state().clone();
+        assert!(
+            !s.modal.is_empty(),
+            "the default path keeps modal coordinates"
+        );
+        s.modal.pop();
+        assert!(sim.set_state(s.clone()).is_err());
+        s.modal.clear();
+        sim.set_state(s).unwrap();
     }
 }

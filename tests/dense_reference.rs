@@ -17,6 +17,15 @@
 //! rounding signs) far less. We require 1e-10 relative to the largest value of each
 //! quantity over the run, which still fails by orders of magnitude for any modelling
 //! difference (one wrong matrix entry, a missing damping term, a different predictor).
+//!
+//! Both configurations also run with the simulator's default, the steps in clamped modal
+//! coordinates (`flexarm::modal`). That is the same recurrence in another basis, but its
+//! rounding is not the dense solve's: one modal step agrees with the banded step to about
+//! 10 eps nb^2 (1.5e-14 measured at nb = 30 in `modal::tests`; the basis is orthonormal to
+//! round-off and each change of coordinates sums nb products), and with a non-expansive
+//! recurrence such per-step differences add up at most linearly: 2e4 steps x 1.5e-14 =
+//! [`RTOL_MODAL`] = 3e-10 stuck. Slipping, the elimination of the hub amplifies them by
+//! s_theta / schur (~20, the full hub inertia over its Schur complement): 6e-9.
 
 use flexarm::{Params, Simulator};
 
@@ -222,10 +231,10 @@ impl History {
     }
 
     /// Each group relative to its own largest value.
-    fn assert_close(&self, name: &str, groups: [&str; 3], want: &History) {
-        assert_close(&format!("{name} {}", groups[0]), &self.q, &want.q, RTOL);
-        assert_close(&format!("{name} {}", groups[1]), &self.v, &want.v, RTOL);
-        assert_close(&format!("{name} {}", groups[2]), &self.e, &want.e, RTOL);
+    fn assert_close(&self, name: &str, groups: [&str; 3], want: &History, rtol: f64) {
+        assert_close(&format!("{name} {}", groups[0]), &self.q, &want.q, rtol);
+        assert_close(&format!("{name} {}", groups[1]), &self.v, &want.v, rtol);
+        assert_close(&format!("{name} {}", groups[2]), &self.e, &want.e, rtol);
     }
 }
 
@@ -251,14 +260,46 @@ fn assert_close(name: &str, got: &[Vec<f64>], want: &[Vec<f64>], rtol: f64) {
 
 const RTOL: f64 = 1e-10;
 
+/// Stuck, steps in modal coordinates (see the module documentation).
+const RTOL_MODAL: f64 = 3e-10;
+
+/// Slipping, steps in modal coordinates: [`RTOL_MODAL`] times the hub amplification.
+const RTOL_MODAL_SLIPPING: f64 = 6e-9;
+
+/// Whether the run used modal coordinates as asked (the state keeps them after modal steps).
+fn check_path(sim: &Simulator, modal: bool) {
+    assert!(sim.has_modal_basis(), "N = 15 has a modal basis");
+    assert_eq!(!sim.state().modal.is_empty(), modal, "modal = {modal}");
+}
+
 #[test]
 fn stuck_hub_matches_the_dense_reference() {
+    stuck_hub(false, RTOL);
+}
+
+#[test]
+fn stuck_hub_in_modal_coordinates_matches_the_dense_reference() {
+    stuck_hub(true, RTOL_MODAL);
+}
+
+#[test]
+fn slipping_hub_matches_the_dense_reference() {
+    slipping_hub(false, RTOL);
+}
+
+#[test]
+fn slipping_hub_in_modal_coordinates_matches_the_dense_reference() {
+    slipping_hub(true, RTOL_MODAL_SLIPPING);
+}
+
+fn stuck_hub(modal: bool, rtol: f64) {
     let p = Params {
         static_friction_pos: 1e6,
         static_friction_neg: -1e6,
         ..Params::default()
     };
     let mut sim = Simulator::new(p.clone()).unwrap();
+    sim.set_modal_stepping(modal);
     let (m, c, k) = dense_model(&sim);
     let s0 = sim.state().clone();
     assert!(s0.stuck);
@@ -291,14 +332,17 @@ fn stuck_hub_matches_the_dense_reference() {
         want.push(&r.q, &r.v, &[r.mechanical_energy(), r.dissipated]);
         // the energy identity holds for the optimised solver on its own
         let id = o.mechanical_energy + o.dissipated_energy - o.motor_work;
-        assert!((id - e0).abs() <= 1e-11 * e0, "identity {id} vs {e0}");
+        // (banded: 1e-11; modal: the energies are evaluated from q, v, which carry the
+        // per-step differences above)
+        let tol = if modal { rtol } else { 1e-11 };
+        assert!((id - e0).abs() <= tol * e0, "identity {id} vs {e0}");
     }
     assert_eq!(sim.state().steps, 20_000);
-    got.assert_close("stuck", ["q", "v", "energies"], &want);
+    check_path(&sim, modal);
+    got.assert_close("stuck", ["q", "v", "energies"], &want, rtol);
 }
 
-#[test]
-fn slipping_hub_matches_the_dense_reference() {
+fn slipping_hub(modal: bool, rtol: f64) {
     let p = Params {
         static_friction_pos: 0.0,
         static_friction_neg: 0.0,
@@ -310,6 +354,7 @@ fn slipping_hub_matches_the_dense_reference() {
     };
     let tau = 0.02;
     let mut sim = Simulator::new(p.clone()).unwrap();
+    sim.set_modal_stepping(modal);
     let s0 = sim.state().clone();
     // Fs = 0: any nonzero tau_drive breaks away at t = 0
     assert!(!s0.stuck, "the hub must slip from the start");
@@ -354,14 +399,21 @@ fn slipping_hub_matches_the_dense_reference() {
         got_hub.push(&[s.theta], &[s.theta_dot], &[s.theta_ddot]);
         want_hub.push(&r.q[..1], &r.v[..1], &r.a[..1]);
         let id = o.mechanical_energy + o.dissipated_energy - o.motor_work;
-        assert!((id - e0).abs() <= 1e-11 * e0, "identity {id} vs {e0}");
+        let tol = if modal { rtol } else { 1e-11 };
+        assert!((id - e0).abs() <= tol * e0, "identity {id} vs {e0}");
     }
+    check_path(&sim, modal);
     // the hub really moved: several radians under the constant torque
     assert!(
         sim.state().theta.abs() > 1.0,
         "theta = {}",
         sim.state().theta
     );
-    got.assert_close("slipping beam", ["q", "v", "energies"], &want);
-    got_hub.assert_close("slipping hub", ["theta", "theta'", "theta''"], &want_hub);
+    got.assert_close("slipping beam", ["q", "v", "energies"], &want, rtol);
+    got_hub.assert_close(
+        "slipping hub",
+        ["theta", "theta'", "theta''"],
+        &want_hub,
+        rtol,
+    );
 }

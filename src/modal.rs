@@ -1,0 +1,691 @@
+//! Newmark steps in clamped modal coordinates (small and mid-size models).
+//!
+//! With all 2N clamped modes Phi, normalised so that Phi^T M_BB Phi = I and
+//! Phi^T K_BB Phi = diag(omega_i^2), Rayleigh damping C_BB = b1 M_BB + b2 K_BB (eq. (14)) is
+//! diagonal too: c_i = b1 + b2 omega_i^2. In the coordinates eta with q_B = Phi eta the beam
+//! block of the Newmark matrix is diagonal, s_i = 1 + gamma dt c_i + beta dt^2 omega_i^2, and
+//! the slipping configuration's matrix is the arrow [[s_theta, g^T], [g, diag(s)]] with
+//! g = Phi^T M_JB and s_theta = M_JJ + gamma dt Fv. Newmark commutes with a constant change of
+//! coordinates, so a step in eta is the step in q_B (the same recurrence; the results differ by
+//! round-off, see `tests/dense_reference.rs`).
+//!
+//! A step is then about 25 flops per mode with no recursion: the loops run over independent
+//! modes in [`LANES`] lanes (vectorised; the lane sums are added in a fixed order, so the result
+//! does not depend on the vector width), 552 instructions per step at N = 15 against 2,190 for
+//! the banded solve's two sequential sweeps. The price is the change of coordinates back,
+//! q_B = Phi eta for q, v and a after each run of steps (3 (2N)^2 multiply-adds), and the way
+//! in, eta = Psi q_B, when something other than a modal step has changed q, v, a (a banded step,
+//! a torque change, an impact, a stick/slip transition): otherwise the simulator keeps the
+//! modal coordinates in its [`crate::State`] and continues from them. [`crate::Simulator`]
+//! takes this path when an `advance` covers enough steps ([`worth_it`]) and the model has at
+//! most [`MODAL_MAX_DOFS`] beam DOFs, where the dense eigen-decomposition is accurate (see
+//! `modes`).
+
+use crate::beam::BeamModel;
+use crate::modes::{Hub, modes};
+use crate::newmark::{Newmark, StepSums};
+use faer::linalg::solvers::Solve;
+use faer::{Mat, Side};
+
+/// Lanes of the mode loops (modes are padded with zero modes to a multiple of it).
+pub(crate) const LANES: usize = 4;
+
+/// Largest number of beam DOFs (2N) for which the simulator builds the modal basis. Up to
+/// here the dense reduction gives every mode accurately (`modes::DENSE_MAX_DOFS` is 300);
+/// beyond it the O(N^2) change of coordinates outweighs the cheaper steps for the 10
+/// internal steps of a 1 ms communication step, and the basis would take 2 (2N)^2 doubles.
+pub const MODAL_MAX_DOFS: usize = 120;
+
+/// Whether `steps` modal steps pay for the changes of coordinates of an `nb`-DOF model: a
+/// modal step saves about 56 instructions per DOF against the banded one, the way back costs
+/// about 4 nb^2 instructions and the way in (when needed) as much again (callgrind, N = 15), so
+/// the break-even is between steps = nb / 14 and nb / 7; steps >= nb / 10 splits the two.
+pub(crate) fn worth_it(steps: u64, nb: usize) -> bool {
+    steps.saturating_mul(10) >= nb as u64
+}
+
+/// The clamped modal basis of a model, with the diagonal operators.
+#[derive(Clone, Debug)]
+pub(crate) struct ModalBasis {
+    /// Beam DOFs, 2N.
+    nb: usize,
+    /// Modes stored: nb rounded up to a multiple of [`LANES`] (the extra ones are zero).
+    np: usize,
+    /// Phi by mode: mode i at `phi[i * np..i * np + nb]`, padded with zeros to `np` (q_B =
+    /// sum_i eta_i phi_i).
+    phi: Vec<f64>,
+    /// Psi = (Phi^T M_BB Phi)^-1 Phi^T M_BB (= Phi^T M_BB to round-off) by DOF: DOF j at
+    /// `psi[j * np..(j + 1) * np]` (eta = sum_j q_j psi_j = Psi q_B).
+    psi: Vec<f64>,
+    /// omega_i^2 = phi_i^T K_BB phi_i (1/s^2); 0 for the padding.
+    k: Vec<f64>,
+    /// c_i = b1 + b2 omega_i^2 = phi_i^T C_BB phi_i (1/s), eq. (14); 0 for the padding.
+    c: Vec<f64>,
+    /// g_i = phi_i^T M_JB (the hub coupling); 0 for the padding.
+    g: Vec<f64>,
+}
+
+/// The diagonal Newmark matrix of one step size dt in modal coordinates.
+#[derive(Clone, Debug)]
+pub(crate) struct ModalStep {
+    /// 1 / s_i; 1 for the padding.
+    inv_s: Vec<f64>,
+    /// h_i = g_i / s_i.
+    h: Vec<f64>,
+    /// Schur complement of the hub row: s_theta - sum_i g_i h_i (kg m^2).
+    schur: f64,
+}
+
+/// Modal coordinates during a run of modal steps (preallocated scratch of the simulator).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ModalState {
+    /// eta (modal displacement, sqrt(kg) m).
+    eta: Vec<f64>,
+    /// eta' (1/s).
+    rate: Vec<f64>,
+    /// eta'' (1/s^2).
+    acc: Vec<f64>,
+    /// eta' at the start of the step.
+    rate_old: Vec<f64>,
+    /// q_B, v_B, a_B padded to `np` (the way back works on whole lanes).
+    physical: [Vec<f64>; 3],
+}
+
+impl ModalState {
+    /// Loads the packed coordinates written by [`ModalState::store`].
+    pub fn load(&mut self, packed: &[f64]) {
+        let np = self.eta.len();
+        self.eta.copy_from_slice(&packed[..np]);
+        self.rate.copy_from_slice(&packed[np..2 * np]);
+        self.acc.copy_from_slice(&packed[2 * np..3 * np]);
+    }
+
+    /// Packs eta, eta', eta'' into `packed` (reusing its allocation).
+    pub fn store(&self, packed: &mut Vec<f64>) {
+        packed.clear();
+        packed.extend_from_slice(&self.eta);
+        packed.extend_from_slice(&self.rate);
+        packed.extend_from_slice(&self.acc);
+    }
+}
+
+impl ModalBasis {
+    /// All clamped modes of `model` (whose Rayleigh coefficients must be set), normalised to
+    /// unit modal mass, with omega_i^2 the Rayleigh quotient of the banded K_BB.
+    pub fn new(model: &BeamModel) -> Result<Self, String> {
+        let nb = model.nb();
+        let np = nb.div_ceil(LANES) * LANES;
+        let md = modes(model, Hub::Clamped, nb)?;
+        if md.shapes.len() != nb {
+            return Err(format!("{} clamped modes for {nb} DOFs", md.shapes.len()));
+        }
+        let mut phi = vec![0.0; nb * np];
+        let (mut k, mut c, mut g) = (vec![0.0; np], vec![0.0; np], vec![0.0; np]);
+        // X = M_BB Phi, column i = M_BB phi_i
+        let mut x = Mat::<f64>::zeros(nb, nb);
+        let mut mphi = vec![0.0; nb];
+        for (i, shape) in md.shapes.iter().enumerate() {
+            let scale = 1.0 / model.m_bb.quad(shape).sqrt();
+            let s: Vec<f64> = shape.iter().map(|x| x * scale).collect();
+            k[i] = model.k_bb.quad(&s);
+            c[i] = model.b1 + model.b2 * k[i];
+            g[i] = crate::band::dot(&s, &model.m_jb);
+            model.m_bb.mul_vec(&s, &mut mphi);
+            for (j, v) in mphi.iter().enumerate() {
+                x[(j, i)] = *v;
+            }
+            phi[i * np..i * np + nb].copy_from_slice(&s);
+        }
+        // omega_i^2 from the flexibility for the low modes: phi^T K phi sums terms of size
+        // ~omega_max^2 into omega_i^2 (relative error ~eps omega_max^2 / omega_i^2, which is
+        // systematic, a frequency error that grows into a phase error), while
+        // 1 / (phi^T M K^-1 M phi) has relative error ~eps omega_i^2 / omega_1^2. Each mode
+        // takes the more accurate one.
+        let k_chol = model.k_bb.cholesky()?;
+        let (kmin, kmax) = k[..nb]
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), x| (a.min(*x), b.max(*x)));
+        for i in 0..nb {
+            if k[i] * k[i] < kmin * kmax {
+                let y: Vec<f64> = (0..nb).map(|j| x[(j, i)]).collect();
+                let mut z = y.clone();
+                k_chol.solve_in_place(&mut z);
+                k[i] = 1.0 / crate::band::dot(&y, &z);
+                c[i] = model.b1 + model.b2 * k[i];
+            }
+        }
+        // The way in is the exact left inverse of the way out: Psi = G^-1 Phi^T M_BB with
+        // G = Phi^T M_BB Phi = I + E (E ~ eps nb from the eigensolver). With Phi^T M_BB
+        // alone, every enter/leave would scale the state by I + E, the same bias at each
+        // `advance`, and the energy would drift linearly with the number of calls.
+        let gram = Mat::from_fn(nb, nb, |i, j| {
+            let pi = &phi[i * np..i * np + nb];
+            (0..nb).map(|r| pi[r] * x[(r, j)]).sum::<f64>()
+        });
+        let gram = Mat::from_fn(nb, nb, |i, j| 0.5 * (gram[(i, j)] + gram[(j, i)]));
+        let llt = gram
+            .llt(Side::Lower)
+            .map_err(|e| format!("modal mass matrix is not positive definite: {e:?}"))?;
+        // Psi = G^-1 X^T, so Psi^T (by DOF) = X G^-1
+        let psi_t = llt.solve(x.transpose()).transpose().to_owned();
+        let mut psi = vec![0.0; nb * np];
+        for j in 0..nb {
+            for i in 0..nb {
+                psi[j * np + i] = psi_t[(j, i)];
+            }
+        }
+        if !(k
+            .iter()
+            .chain(&c)
+            .chain(&g)
+            .chain(&phi)
+            .all(|x| x.is_finite()))
+        {
+            return Err("the modal basis is not finite".into());
+        }
+        Ok(Self {
+            nb,
+            np,
+            phi,
+            psi,
+            k,
+            c,
+            g,
+        })
+    }
+
+    /// Length of the packed modal coordinates kept in [`crate::State`]: eta, eta', eta''.
+    pub fn packed_len(&self) -> usize {
+        3 * self.np
+    }
+
+    /// A zeroed [`ModalState`] of the right size.
+    pub fn state(&self) -> ModalState {
+        let z = vec![0.0; self.np];
+        ModalState {
+            eta: z.clone(),
+            rate: z.clone(),
+            acc: z.clone(),
+            rate_old: z.clone(),
+            physical: [z.clone(), z.clone(), z],
+        }
+    }
+
+    /// The Newmark matrix for step `dt` (`fv`: viscous hub friction, `m_jj`: hub inertia).
+    pub fn step_matrix(
+        &self,
+        nm: &Newmark,
+        m_jj: f64,
+        fv: f64,
+        dt: f64,
+    ) -> Result<ModalStep, String> {
+        let (mut inv_s, mut h) = (vec![1.0; self.np], vec![0.0; self.np]);
+        let mut gh = 0.0;
+        for i in 0..self.nb {
+            let s = 1.0 + nm.gamma * dt * self.c[i] + nm.beta * dt * dt * self.k[i];
+            if !(s.is_finite() && s > 0.0) {
+                return Err(format!(
+                    "modal Newmark matrix s_{i} = {s:e} is not positive"
+                ));
+            }
+            inv_s[i] = 1.0 / s;
+            h[i] = self.g[i] * inv_s[i];
+            gh += self.g[i] * h[i];
+        }
+        let schur = m_jj + nm.gamma * dt * fv - gh;
+        if !schur.is_finite() || schur <= 0.0 {
+            return Err(format!("hub Schur complement is not positive ({schur:e})"));
+        }
+        Ok(ModalStep { inv_s, h, schur })
+    }
+
+    /// eta = Phi^T M_BB x for x = q, v, a (the change of coordinates into the modal basis).
+    pub fn enter(&self, q: &[f64], v: &[f64], a: &[f64], m: &mut ModalState) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked just above).
+            return unsafe { self.enter_avx(q, v, a, m) };
+        }
+        self.enter_impl(q, v, a, m);
+    }
+
+    /// x = Phi eta for x = q, v, a (the change of coordinates back; `m` lends its scratch).
+    pub fn leave(&self, m: &mut ModalState, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked just above).
+            return unsafe { self.leave_avx(m, q, v, a) };
+        }
+        self.leave_impl(m, q, v, a);
+    }
+
+    /// One Newmark step in modal coordinates: the same contract as
+    /// [`Newmark::fused_step`] (`hub`: None when stuck, else the hub row's right-hand side;
+    /// returns the hub acceleration and the step's damping power and M_JB a').
+    pub fn step(
+        &self,
+        nm: &Newmark,
+        dt: f64,
+        st: &ModalStep,
+        hub: Option<f64>,
+        m: &mut ModalState,
+    ) -> (f64, StepSums) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked just above).
+            return unsafe {
+                match hub {
+                    None => self.step_avx::<false>(nm, dt, st, 0.0, m),
+                    Some(r) => self.step_avx::<true>(nm, dt, st, r, m),
+                }
+            };
+        }
+        self.step_portable(nm, dt, st, hub, m)
+    }
+
+    /// [`ModalBasis::step`] compiled for the baseline target only (SSE2 on x86_64).
+    pub fn step_portable(
+        &self,
+        nm: &Newmark,
+        dt: f64,
+        st: &ModalStep,
+        hub: Option<f64>,
+        m: &mut ModalState,
+    ) -> (f64, StepSums) {
+        match hub {
+            None => self.step_impl::<false>(nm, dt, st, 0.0, m),
+            Some(r) => self.step_impl::<true>(nm, dt, st, r, m),
+        }
+    }
+
+    /// The step compiled with AVX: the same operations in the same order (no fused
+    /// multiply-add), so bit-identical to the baseline build.
+    ///
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn step_avx<const SLIP: bool>(
+        &self,
+        nm: &Newmark,
+        dt: f64,
+        st: &ModalStep,
+        r_theta: f64,
+        m: &mut ModalState,
+    ) -> (f64, StepSums) {
+        self.step_impl::<SLIP>(nm, dt, st, r_theta, m)
+    }
+
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn enter_avx(&self, q: &[f64], v: &[f64], a: &[f64], m: &mut ModalState) {
+        self.enter_impl(q, v, a, m)
+    }
+
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn leave_avx(&self, m: &mut ModalState, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        self.leave_impl(m, q, v, a)
+    }
+
+    #[inline(always)]
+    fn enter_impl(&self, q: &[f64], v: &[f64], a: &[f64], m: &mut ModalState) {
+        let (nb, np) = (self.nb, self.np);
+        assert!(
+            q.len() == nb && v.len() == nb && a.len() == nb,
+            "state size"
+        );
+        let (eta, rate, acc) = (&mut m.eta[..np], &mut m.rate[..np], &mut m.acc[..np]);
+        eta.fill(0.0);
+        rate.fill(0.0);
+        acc.fill(0.0);
+        for j in 0..nb {
+            let col = &self.psi[j * np..(j + 1) * np];
+            axpy3([q[j], v[j], a[j]], col, eta, rate, acc);
+        }
+    }
+
+    #[inline(always)]
+    fn leave_impl(&self, m: &mut ModalState, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        let (nb, np) = (self.nb, self.np);
+        // into the padded scratch, so that every row is whole lanes
+        let [pq, pv, pa] = &mut m.physical;
+        let (pq, pv, pa) = (&mut pq[..np], &mut pv[..np], &mut pa[..np]);
+        pq.fill(0.0);
+        pv.fill(0.0);
+        pa.fill(0.0);
+        for i in 0..nb {
+            let shape = &self.phi[i * np..(i + 1) * np];
+            axpy3([m.eta[i], m.rate[i], m.acc[i]], shape, pq, pv, pa);
+        }
+        q[..nb].copy_from_slice(&pq[..nb]);
+        v[..nb].copy_from_slice(&pv[..nb]);
+        a[..nb].copy_from_slice(&pa[..nb]);
+    }
+
+    /// The two loops of a step. Forward: predictor and residual r_i = -(omega_i^2 eta~_i +
+    /// c_i eta'~_i), with `h^T r` for the hub; backward: eta''_i = r_i / s_i - h_i x_theta,
+    /// corrector, damping power sum_i c_i vbar_i^2 and g^T eta''.
+    #[inline(always)]
+    fn step_impl<const SLIP: bool>(
+        &self,
+        nm: &Newmark,
+        dt: f64,
+        st: &ModalStep,
+        r_theta: f64,
+        m: &mut ModalState,
+    ) -> (f64, StepSums) {
+        let np = self.np;
+        let (k, c, g) = (
+            quads(&self.k[..np]),
+            quads(&self.c[..np]),
+            quads(&self.g[..np]),
+        );
+        let (inv_s, h) = (quads(&st.inv_s[..np]), quads(&st.h[..np]));
+        let (eta, rate, acc, old) = (
+            quads_mut(&mut m.eta[..np]),
+            quads_mut(&mut m.rate[..np]),
+            quads_mut(&mut m.acc[..np]),
+            quads_mut(&mut m.rate_old[..np]),
+        );
+        let nc = np / LANES;
+        let (k, c, g, inv_s, h) = (&k[..nc], &c[..nc], &g[..nc], &inv_s[..nc], &h[..nc]);
+        let (eta, rate, acc, old) = (
+            &mut eta[..nc],
+            &mut rate[..nc],
+            &mut acc[..nc],
+            &mut old[..nc],
+        );
+        // predictor constants as in `Newmark::predict`
+        let (dt4, cq, cv) = (
+            P4::splat(dt),
+            P4::splat((0.5 - nm.beta) * dt * dt),
+            P4::splat((1.0 - nm.gamma) * dt),
+        );
+        let mut hr = P4::ZERO;
+        for b in 0..nc {
+            let (e, v, a) = (P4(eta[b]), P4(rate[b]), P4(acc[b]));
+            let qt = e + (v * dt4 + a * cq);
+            let vt = v + a * cv;
+            old[b] = v.0;
+            let r = -(P4(k[b]) * qt + P4(c[b]) * vt);
+            eta[b] = qt.0;
+            rate[b] = vt.0;
+            acc[b] = r.0;
+            if SLIP {
+                hr = hr + P4(h[b]) * r;
+            }
+        }
+        let x_theta = if SLIP {
+            (r_theta - hr.sum()) / st.schur
+        } else {
+            0.0
+        };
+        let (cq, cv, half, xt) = (
+            P4::splat(nm.beta * dt * dt),
+            P4::splat(nm.gamma * dt),
+            P4::splat(0.5),
+            P4::splat(x_theta),
+        );
+        let (mut power, mut mja) = (P4::ZERO, P4::ZERO);
+        for b in 0..nc {
+            let mut x = P4(acc[b]) * P4(inv_s[b]);
+            if SLIP {
+                x = x - P4(h[b]) * xt;
+            }
+            acc[b] = x.0;
+            eta[b] = (P4(eta[b]) + x * cq).0;
+            let vn = P4(rate[b]) + x * cv;
+            rate[b] = vn.0;
+            let vb = (P4(old[b]) + vn) * half;
+            power = power + vb * (P4(c[b]) * vb);
+            mja = mja + P4(g[b]) * x;
+        }
+        (
+            x_theta,
+            StepSums {
+                damping_power: power.sum(),
+                m_jb_a: mja.sum(),
+            },
+        )
+    }
+}
+
+/// `y_k += s_k x` for k = 0, 1, 2 (a function of its own, so that the compiler knows the
+/// three outputs do not overlap and vectorises without run-time overlap checks).
+#[inline(always)]
+fn axpy3(s: [f64; 3], x: &[f64], y0: &mut [f64], y1: &mut [f64], y2: &mut [f64]) {
+    let n = x.len();
+    let (y0, y1, y2) = (&mut y0[..n], &mut y1[..n], &mut y2[..n]);
+    for j in 0..n {
+        y0[j] += s[0] * x[j];
+        y1[j] += s[1] * x[j];
+        y2[j] += s[2] * x[j];
+    }
+}
+
+/// `x` (of a length divisible by [`LANES`]) as chunks of [`LANES`].
+#[inline(always)]
+fn quads(x: &[f64]) -> &[[f64; LANES]] {
+    assert!(
+        x.len() % LANES == 0,
+        "length {} not a multiple of LANES",
+        x.len()
+    );
+    // SAFETY: [f64; LANES] has the size of LANES f64 and the alignment of f64, the length is
+    // a multiple of LANES, and the result borrows `x` for its lifetime (as `band::pairs`;
+    // `slice::as_chunks` needs Rust 1.88, above this crate's rust-version).
+    unsafe { std::slice::from_raw_parts(x.as_ptr().cast::<[f64; LANES]>(), x.len() / LANES) }
+}
+
+/// Mutable [`quads`].
+#[inline(always)]
+fn quads_mut(x: &mut [f64]) -> &mut [[f64; LANES]] {
+    assert!(
+        x.len() % LANES == 0,
+        "length {} not a multiple of LANES",
+        x.len()
+    );
+    // SAFETY: as in `quads`; the mutable borrow of `x` moves into the result.
+    unsafe {
+        std::slice::from_raw_parts_mut(x.as_mut_ptr().cast::<[f64; LANES]>(), x.len() / LANES)
+    }
+}
+
+/// Four f64 lanes, element-wise arithmetic: four modes at once (one AVX register, two SSE2
+/// ones; the lanes never mix, so each lane's arithmetic is the same whatever the width).
+#[derive(Clone, Copy, Debug)]
+struct P4([f64; LANES]);
+
+impl P4 {
+    const ZERO: P4 = P4([0.0; LANES]);
+
+    #[inline(always)]
+    fn splat(x: f64) -> P4 {
+        P4([x; LANES])
+    }
+
+    /// The lanes added in a fixed order.
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        (self.0[0] + self.0[1]) + (self.0[2] + self.0[3])
+    }
+}
+
+macro_rules! p4_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl std::ops::$tr for P4 {
+            type Output = P4;
+            #[inline(always)]
+            fn $f(self, o: P4) -> P4 {
+                let (a, b) = (self.0, o.0);
+                P4([a[0] $op b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]])
+            }
+        }
+    };
+}
+p4_op!(Add, add, +);
+p4_op!(Sub, sub, -);
+p4_op!(Mul, mul, *);
+
+impl std::ops::Neg for P4 {
+    type Output = P4;
+    #[inline(always)]
+    fn neg(self) -> P4 {
+        let a = self.0;
+        P4([-a[0], -a[1], -a[2], -a[3]])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::newmark::StepMatrix;
+    use crate::params::Params;
+
+    fn model(elements: u32) -> BeamModel {
+        let p = Params {
+            elements,
+            ..Params::default()
+        };
+        let mut m = BeamModel::new(&p);
+        m.set_rayleigh(8.77, 83.17, 0.001, 0.003);
+        m
+    }
+
+    /// Phi^T M Phi = I and Phi^T K Phi = diag(omega^2) to round-off: the off-diagonal
+    /// entries of Phi^T K Phi are bounded by a few eps omega_max^2 (the absolute accuracy
+    /// of a dense symmetric eigensolver), and of Phi^T M Phi by a few eps.
+    #[test]
+    fn the_basis_diagonalises_m_k_and_c() {
+        for n_el in [1, 2, 15, 60] {
+            let md = model(n_el);
+            let b = ModalBasis::new(&md).unwrap();
+            let nb = b.nb;
+            let kmax = b.k[..nb].iter().fold(0.0f64, |a, x| a.max(*x));
+            let eps = f64::EPSILON * nb as f64;
+            let mut mx = vec![0.0; nb];
+            let mut kx = vec![0.0; nb];
+            for i in 0..nb {
+                let pi = &b.phi[i * b.np..i * b.np + nb];
+                md.m_bb.mul_vec(pi, &mut mx);
+                md.k_bb.mul_vec(pi, &mut kx);
+                for j in 0..nb {
+                    let pj = &b.phi[j * b.np..j * b.np + nb];
+                    let m_ij = crate::band::dot(pj, &mx);
+                    let k_ij = crate::band::dot(pj, &kx);
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!((m_ij - want).abs() < 50.0 * eps, "M {n_el}: {i} {j} {m_ij}");
+                    let want = if i == j { b.k[i] } else { 0.0 };
+                    assert!(
+                        (k_ij - want).abs() < 50.0 * eps * kmax,
+                        "K {n_el}: {i} {j} {k_ij}"
+                    );
+                    // psi is M Phi, by DOF, to round-off
+                    assert!(
+                        (b.psi[j * b.np + i] - mx[j]).abs()
+                            < 50.0 * eps * mx.iter().fold(0.0, |a: f64, x| a.max(x.abs()))
+                    );
+                }
+                // phi^T C phi has the cancellation error of b2 phi^T K phi
+                let c_quad = md.c_bb().quad(pi);
+                assert!(
+                    (b.c[i] - c_quad).abs() <= 50.0 * eps * (md.b1 + md.b2 * kmax),
+                    "c_{i}"
+                );
+                assert!((md.m_bb.quad(pi) - 1.0).abs() < 50.0 * eps);
+            }
+        }
+    }
+
+    /// A modal step equals the banded fused step, after the changes of coordinates, to
+    /// round-off: stuck and slipping, one step from a state with every mode excited. The
+    /// tolerance 10 eps nb^2 of the largest value: each change of coordinates sums nb
+    /// products and the basis is orthonormal to about eps nb (checked above); measured
+    /// 1.5e-14 at nb = 30 and 3.6e-13 at nb = 120, against 2e-12 and 3.2e-11. Slipping, times
+    /// the amplification of the hub elimination.
+    #[test]
+    fn a_modal_step_is_the_banded_step() {
+        let nm = Newmark {
+            gamma: 0.5,
+            beta: 0.25,
+        };
+        for n_el in [1, 2, 15, 60] {
+            let md = model(n_el);
+            let b = ModalBasis::new(&md).unwrap();
+            let nb = md.nb();
+            let dt = 1e-4;
+            let mat = StepMatrix::new(&nm, &md, dt).unwrap();
+            let ms = b.step_matrix(&nm, md.m_jj, md.fv, dt).unwrap();
+            let f = |k: f64, s: f64| {
+                (0..nb)
+                    .map(|i| s * (k * (i as f64 + 1.0)).sin())
+                    .collect::<Vec<_>>()
+            };
+            for hub in [None, Some(0.37)] {
+                let (mut q, mut v, mut a) = (f(0.3, 1e-3), f(0.7, 1.0), f(1.1, 10.0));
+                let mut st = b.state();
+                b.enter(&q, &v, &a, &mut st);
+                let mut portable = st.clone();
+                let (xm, sm) = b.step(&nm, dt, &ms, hub, &mut st);
+                // the dispatched (AVX) and the baseline build agree bit for bit
+                let (xp, sp) = b.step_portable(&nm, dt, &ms, hub, &mut portable);
+                assert_eq!(
+                    (xp.to_bits(), format!("{sp:?}")),
+                    (xm.to_bits(), format!("{sm:?}"))
+                );
+                for (x, y) in [
+                    (&st.eta, &portable.eta),
+                    (&st.rate, &portable.rate),
+                    (&st.acc, &portable.acc),
+                ] {
+                    assert!(
+                        x.iter()
+                            .zip(y.iter())
+                            .all(|(x, y)| x.to_bits() == y.to_bits())
+                    );
+                }
+                let mut vo = vec![0.0; nb];
+                let (xb, sb) = nm.fused_step(dt, &mat, hub, &mut q, &mut v, &mut a, &mut vo);
+                let (mut qm, mut vm, mut am) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
+                b.leave(&mut st, &mut qm, &mut vm, &mut am);
+                // slipping, the hub elimination amplifies errors by s_theta / schur (the
+                // hub inertia against the Schur complement, ~20 here)
+                let amplification = match hub {
+                    None => 1.0,
+                    Some(_) => (md.m_jj + nm.gamma * dt * md.fv) / ms.schur,
+                };
+                let tol = 10.0 * f64::EPSILON * (nb * nb) as f64 * amplification;
+                for (x, y) in [(&qm, &q), (&vm, &v), (&am, &a)] {
+                    let scale = y.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                    for j in 0..nb {
+                        assert!(
+                            (x[j] - y[j]).abs() <= tol * scale,
+                            "{n_el} {hub:?} dof {j}: {} vs {}",
+                            x[j],
+                            y[j]
+                        );
+                    }
+                }
+                assert!((xm - xb).abs() <= tol * xb.abs(), "x_theta {xm} {xb}");
+                let (pm, pb) = (sm.damping_power, sb.damping_power);
+                assert!((pm - pb).abs() <= tol * pb, "power {pm} {pb}");
+                // M_JB a' sums terms of both signs: relative to the largest term's size
+                let terms = md
+                    .m_jb
+                    .iter()
+                    .zip(&a)
+                    .map(|(m, x)| (m * x).abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    (sm.m_jb_a - sb.m_jb_a).abs() <= tol * terms * nb as f64,
+                    "M_JB a'"
+                );
+            }
+        }
+    }
+}

@@ -484,7 +484,7 @@ fn mat2(c: &[P2; 2], x: P2) -> P2 {
 /// Views a slice of even length as node pairs.
 #[inline(always)]
 pub(crate) fn pairs(x: &[f64]) -> &[[f64; 2]] {
-    assert!(x.len() % 2 == 0, "odd length {}", x.len());
+    assert!(x.len().is_multiple_of(2), "odd length {}", x.len());
     // SAFETY: [f64; 2] has the size of two f64 and the alignment of f64, the length is even,
     // and the returned slice borrows `x` for its lifetime.
     unsafe { std::slice::from_raw_parts(x.as_ptr().cast::<[f64; 2]>(), x.len() / 2) }
@@ -493,7 +493,7 @@ pub(crate) fn pairs(x: &[f64]) -> &[[f64; 2]] {
 /// Views a mutable slice of even length as node pairs.
 #[inline(always)]
 pub(crate) fn pairs_mut(x: &mut [f64]) -> &mut [[f64; 2]] {
-    assert!(x.len() % 2 == 0, "odd length {}", x.len());
+    assert!(x.len().is_multiple_of(2), "odd length {}", x.len());
     // SAFETY: as in `pairs`; the mutable borrow of `x` is moved into the result.
     unsafe { std::slice::from_raw_parts_mut(x.as_mut_ptr().cast::<[f64; 2]>(), x.len() / 2) }
 }
@@ -519,7 +519,7 @@ fn matmul2(a: &[P2; 2], b: &[P2; 2]) -> [P2; 2] {
 
 /// Checks that `a` (size 2n, half-bandwidth 3) is block tridiagonal in node pairs.
 fn check_node_band(a: &SymBand) -> Result<usize, String> {
-    if a.n() % 2 != 0 || a.kd() != 3 {
+    if !a.n().is_multiple_of(2) || a.kd() != 3 {
         return Err(format!(
             "node-block form needs an even size and half-bandwidth 3 (n = {}, kd = {})",
             a.n(),
@@ -764,7 +764,7 @@ mod tests {
         // beam (slope DOFs ~ 1e-6 of the deflection DOFs)
         let n = 20;
         let mut a = SymBand::zeros(n, 3);
-        let sc = |i: usize| if i % 2 == 0 { 1.0 } else { 1e-3 };
+        let sc = |i: usize| if i.is_multiple_of(2) { 1.0 } else { 1e-3 };
         for i in 0..n {
             a.add(i, i, (10.0 + i as f64) * sc(i) * sc(i));
             for j in i.saturating_sub(3)..i {

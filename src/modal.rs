@@ -28,7 +28,7 @@ use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 
 /// Lanes of the mode loops (modes are padded with zero modes to a multiple of it).
-pub(crate) const LANES: usize = 4;
+pub(crate) const LANES: usize = 8;
 
 /// Largest number of beam DOFs (2N) for which the simulator builds the modal basis. Up to
 /// here the dense reduction gives every mode accurately (`modes::DENSE_MAX_DOFS` is 300);
@@ -199,6 +199,24 @@ impl ModalBasis {
         3 * self.np
     }
 
+    /// The beam's kinetic and strain energy from packed modal coordinates (see
+    /// [`ModalState::store`]): 1/2 sum eta'_i^2 and 1/2 sum omega_i^2 eta_i^2 (J).
+    pub fn energies(&self, packed: &[f64]) -> (f64, f64) {
+        let np = self.np;
+        let (eta, rate) = (&packed[..np], &packed[np..2 * np]);
+        let (mut kinetic, mut strain) = (Lanes::ZERO, Lanes::ZERO);
+        for ((e, r), k) in lanes_of(eta)
+            .iter()
+            .zip(lanes_of(rate))
+            .zip(lanes_of(&self.k[..np]))
+        {
+            let (e, r) = (Lanes(*e), Lanes(*r));
+            kinetic = kinetic + r * r;
+            strain = strain + Lanes(*k) * (e * e);
+        }
+        (0.5 * kinetic.sum(), 0.5 * strain.sum())
+    }
+
     /// A zeroed [`ModalState`] of the right size.
     pub fn state(&self) -> ModalState {
         let z = vec![0.0; self.np];
@@ -242,6 +260,11 @@ impl ModalBasis {
     /// eta = Phi^T M_BB x for x = q, v, a (the change of coordinates into the modal basis).
     pub fn enter(&self, q: &[f64], v: &[f64], a: &[f64], m: &mut ModalState) {
         #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F (checked just above).
+            return unsafe { self.enter_avx512(q, v, a, m) };
+        }
+        #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: the CPU supports AVX (checked just above).
             return unsafe { self.enter_avx(q, v, a, m) };
@@ -251,6 +274,11 @@ impl ModalBasis {
 
     /// x = Phi eta for x = q, v, a (the change of coordinates back; `m` lends its scratch).
     pub fn leave(&self, m: &mut ModalState, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F (checked just above).
+            return unsafe { self.leave_avx512(m, q, v, a) };
+        }
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: the CPU supports AVX (checked just above).
@@ -270,6 +298,16 @@ impl ModalBasis {
         hub: Option<f64>,
         m: &mut ModalState,
     ) -> (f64, StepSums) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F (checked just above).
+            return unsafe {
+                match hub {
+                    None => self.step_avx512::<false>(nm, dt, st, 0.0, m),
+                    Some(r) => self.step_avx512::<true>(nm, dt, st, r, m),
+                }
+            };
+        }
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: the CPU supports AVX (checked just above).
@@ -314,6 +352,39 @@ impl ModalBasis {
         m: &mut ModalState,
     ) -> (f64, StepSums) {
         self.step_impl::<SLIP>(nm, dt, st, r_theta, m)
+    }
+
+    /// [`ModalBasis::step`] with AVX-512F: the same operations, bit-identical.
+    ///
+    /// # Safety
+    /// The CPU must support AVX-512F.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn step_avx512<const SLIP: bool>(
+        &self,
+        nm: &Newmark,
+        dt: f64,
+        st: &ModalStep,
+        r_theta: f64,
+        m: &mut ModalState,
+    ) -> (f64, StepSums) {
+        self.step_impl::<SLIP>(nm, dt, st, r_theta, m)
+    }
+
+    /// # Safety
+    /// The CPU must support AVX-512F.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn enter_avx512(&self, q: &[f64], v: &[f64], a: &[f64], m: &mut ModalState) {
+        self.enter_impl(q, v, a, m)
+    }
+
+    /// # Safety
+    /// The CPU must support AVX-512F.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    unsafe fn leave_avx512(&self, m: &mut ModalState, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        self.leave_impl(m, q, v, a)
     }
 
     /// # Safety
@@ -381,16 +452,16 @@ impl ModalBasis {
     ) -> (f64, StepSums) {
         let np = self.np;
         let (k, c, g) = (
-            quads(&self.k[..np]),
-            quads(&self.c[..np]),
-            quads(&self.g[..np]),
+            lanes_of(&self.k[..np]),
+            lanes_of(&self.c[..np]),
+            lanes_of(&self.g[..np]),
         );
-        let (inv_s, h) = (quads(&st.inv_s[..np]), quads(&st.h[..np]));
+        let (inv_s, h) = (lanes_of(&st.inv_s[..np]), lanes_of(&st.h[..np]));
         let (eta, rate, acc, old) = (
-            quads_mut(&mut m.eta[..np]),
-            quads_mut(&mut m.rate[..np]),
-            quads_mut(&mut m.acc[..np]),
-            quads_mut(&mut m.rate_old[..np]),
+            lanes_of_mut(&mut m.eta[..np]),
+            lanes_of_mut(&mut m.rate[..np]),
+            lanes_of_mut(&mut m.acc[..np]),
+            lanes_of_mut(&mut m.rate_old[..np]),
         );
         let nc = np / LANES;
         let (k, c, g, inv_s, h) = (&k[..nc], &c[..nc], &g[..nc], &inv_s[..nc], &h[..nc]);
@@ -402,22 +473,22 @@ impl ModalBasis {
         );
         // predictor constants as in `Newmark::predict`
         let (dt4, cq, cv) = (
-            P4::splat(dt),
-            P4::splat((0.5 - nm.beta) * dt * dt),
-            P4::splat((1.0 - nm.gamma) * dt),
+            Lanes::splat(dt),
+            Lanes::splat((0.5 - nm.beta) * dt * dt),
+            Lanes::splat((1.0 - nm.gamma) * dt),
         );
-        let mut hr = P4::ZERO;
+        let mut hr = Lanes::ZERO;
         for b in 0..nc {
-            let (e, v, a) = (P4(eta[b]), P4(rate[b]), P4(acc[b]));
+            let (e, v, a) = (Lanes(eta[b]), Lanes(rate[b]), Lanes(acc[b]));
             let qt = e + (v * dt4 + a * cq);
             let vt = v + a * cv;
             old[b] = v.0;
-            let r = -(P4(k[b]) * qt + P4(c[b]) * vt);
+            let r = -(Lanes(k[b]) * qt + Lanes(c[b]) * vt);
             eta[b] = qt.0;
             rate[b] = vt.0;
             acc[b] = r.0;
             if SLIP {
-                hr = hr + P4(h[b]) * r;
+                hr = hr + Lanes(h[b]) * r;
             }
         }
         let x_theta = if SLIP {
@@ -426,24 +497,25 @@ impl ModalBasis {
             0.0
         };
         let (cq, cv, half, xt) = (
-            P4::splat(nm.beta * dt * dt),
-            P4::splat(nm.gamma * dt),
-            P4::splat(0.5),
-            P4::splat(x_theta),
+            Lanes::splat(nm.beta * dt * dt),
+            Lanes::splat(nm.gamma * dt),
+            Lanes::splat(0.5),
+            Lanes::splat(x_theta),
         );
-        let (mut power, mut mja) = (P4::ZERO, P4::ZERO);
+        let (mut power, mut mja) = (Lanes::ZERO, Lanes::ZERO);
         for b in 0..nc {
-            let mut x = P4(acc[b]) * P4(inv_s[b]);
+            let mut x = Lanes(acc[b]) * Lanes(inv_s[b]);
             if SLIP {
-                x = x - P4(h[b]) * xt;
+                x = x - Lanes(h[b]) * xt;
             }
-            acc[b] = x.0;
-            eta[b] = (P4(eta[b]) + x * cq).0;
-            let vn = P4(rate[b]) + x * cv;
-            rate[b] = vn.0;
-            let vb = (P4(old[b]) + vn) * half;
-            power = power + vb * (P4(c[b]) * vb);
-            mja = mja + P4(g[b]) * x;
+            let en = Lanes(eta[b]) + x * cq;
+            let vn = Lanes(rate[b]) + x * cv;
+            let vb = (Lanes(old[b]) + vn) * half;
+            power = power + vb * (Lanes(c[b]) * vb);
+            mja = mja + Lanes(g[b]) * x;
+            acc[b] = x.flush_tiny().0;
+            eta[b] = en.flush_tiny().0;
+            rate[b] = vn.flush_tiny().0;
         }
         (
             x_theta,
@@ -470,9 +542,9 @@ fn axpy3(s: [f64; 3], x: &[f64], y0: &mut [f64], y1: &mut [f64], y2: &mut [f64])
 
 /// `x` (of a length divisible by [`LANES`]) as chunks of [`LANES`].
 #[inline(always)]
-fn quads(x: &[f64]) -> &[[f64; LANES]] {
+fn lanes_of(x: &[f64]) -> &[[f64; LANES]] {
     assert!(
-        x.len() % LANES == 0,
+        x.len().is_multiple_of(LANES),
         "length {} not a multiple of LANES",
         x.len()
     );
@@ -482,62 +554,81 @@ fn quads(x: &[f64]) -> &[[f64; LANES]] {
     unsafe { std::slice::from_raw_parts(x.as_ptr().cast::<[f64; LANES]>(), x.len() / LANES) }
 }
 
-/// Mutable [`quads`].
+/// Mutable [`lanes_of`].
 #[inline(always)]
-fn quads_mut(x: &mut [f64]) -> &mut [[f64; LANES]] {
+fn lanes_of_mut(x: &mut [f64]) -> &mut [[f64; LANES]] {
     assert!(
-        x.len() % LANES == 0,
+        x.len().is_multiple_of(LANES),
         "length {} not a multiple of LANES",
         x.len()
     );
-    // SAFETY: as in `quads`; the mutable borrow of `x` moves into the result.
+    // SAFETY: as in `lanes_of`; the mutable borrow of `x` moves into the result.
     unsafe {
         std::slice::from_raw_parts_mut(x.as_mut_ptr().cast::<[f64; LANES]>(), x.len() / LANES)
     }
 }
 
-/// Four f64 lanes, element-wise arithmetic: four modes at once (one AVX register, two SSE2
-/// ones; the lanes never mix, so each lane's arithmetic is the same whatever the width).
-#[derive(Clone, Copy, Debug)]
-struct P4([f64; LANES]);
+/// Modal coordinates below this magnitude are set to 0 after each step (see
+/// [`Lanes::flush_tiny`]); products with the step's coefficients (>= 1e-17) stay normal.
+const TINY: f64 = 1e-290;
 
-impl P4 {
-    const ZERO: P4 = P4([0.0; LANES]);
+/// [`LANES`] f64 lanes, element-wise arithmetic: that many modes at once (one AVX-512
+/// register, two AVX or four SSE2 ones; the lanes never mix, so each lane's arithmetic is the
+/// same whatever the width).
+#[derive(Clone, Copy, Debug)]
+struct Lanes([f64; LANES]);
+
+impl Lanes {
+    const ZERO: Lanes = Lanes([0.0; LANES]);
 
     #[inline(always)]
-    fn splat(x: f64) -> P4 {
-        P4([x; LANES])
+    fn splat(x: f64) -> Lanes {
+        Lanes([x; LANES])
     }
 
-    /// The lanes added in a fixed order.
+    /// Lanes of magnitude below [`TINY`] set to 0. The damped high modes decay towards 0,
+    /// and once their coordinates became subnormal every operation on them would take
+    /// ~100 times longer (measured: 5 us instead of 60 ns per step after 10 s of simulated
+    /// time); flushed while still normal, they never get there. What is dropped is below
+    /// 1e-290 in SI units, nothing that any output could show.
+    #[inline(always)]
+    fn flush_tiny(self) -> Lanes {
+        let a = self.0;
+        Lanes(std::array::from_fn(|i| {
+            if a[i].abs() < TINY { 0.0 } else { a[i] }
+        }))
+    }
+
+    /// The lanes added in a fixed order (a pairwise tree).
     #[inline(always)]
     fn sum(self) -> f64 {
-        (self.0[0] + self.0[1]) + (self.0[2] + self.0[3])
+        let x = self.0;
+        ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]))
     }
 }
 
-macro_rules! p4_op {
+macro_rules! lanes_op {
     ($tr:ident, $f:ident, $op:tt) => {
-        impl std::ops::$tr for P4 {
-            type Output = P4;
+        impl std::ops::$tr for Lanes {
+            type Output = Lanes;
             #[inline(always)]
-            fn $f(self, o: P4) -> P4 {
+            fn $f(self, o: Lanes) -> Lanes {
                 let (a, b) = (self.0, o.0);
-                P4([a[0] $op b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]])
+                Lanes(std::array::from_fn(|i| a[i] $op b[i]))
             }
         }
     };
 }
-p4_op!(Add, add, +);
-p4_op!(Sub, sub, -);
-p4_op!(Mul, mul, *);
+lanes_op!(Add, add, +);
+lanes_op!(Sub, sub, -);
+lanes_op!(Mul, mul, *);
 
-impl std::ops::Neg for P4 {
-    type Output = P4;
+impl std::ops::Neg for Lanes {
+    type Output = Lanes;
     #[inline(always)]
-    fn neg(self) -> P4 {
+    fn neg(self) -> Lanes {
         let a = self.0;
-        P4([-a[0], -a[1], -a[2], -a[3]])
+        Lanes(std::array::from_fn(|i| -a[i]))
     }
 }
 

@@ -122,10 +122,12 @@ impl State {
                 i.energy,
             ]
         });
-        self.motion_is_finite() && transitions.chain(impacts).all(f64::is_finite)
+        let modal = self.modal.iter().copied();
+        self.motion_is_finite() && transitions.chain(impacts).chain(modal).all(f64::is_finite)
     }
 
-    /// Whether the dynamic variables (every number but the event histories) are finite.
+    /// Whether the dynamic variables (every number but the event histories and the modal
+    /// coordinates, from which q, v, a are computed) are finite.
     fn motion_is_finite(&self) -> bool {
         let scalars = [
             self.time,
@@ -141,7 +143,7 @@ impl State {
         ];
         // no early exit, so that the loops vectorise (this runs after every `advance`)
         let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
-        [&scalars[..], &self.q, &self.v, &self.a, &self.modal]
+        [&scalars[..], &self.q, &self.v, &self.a]
             .into_iter()
             .fold(true, |ok, x| ok & finite(x))
     }
@@ -576,7 +578,7 @@ impl Simulator {
     pub fn outputs(&self) -> Outputs {
         let s = &self.state;
         let tip = self.model.tip();
-        let beam_ke = 0.5 * self.model.m_bb.quad(&s.v);
+        let (beam_ke, strain) = self.beam_energies();
         let tau_drive = s.hub_torque - dot(&self.model.m_jb, &s.a);
         let friction = if s.stuck {
             -tau_drive
@@ -595,7 +597,7 @@ impl Simulator {
             stuck: s.stuck,
             stick_slip_transitions: s.transitions.len() as u64,
             beam_kinetic_energy: beam_ke,
-            mechanical_energy: self.mechanical_energy(),
+            mechanical_energy: self.mechanical_energy_with(beam_ke, strain),
             dissipated_energy: s.dissipated,
             motor_work: s.motor_work,
             impact_energy: s.impact_energy,
@@ -649,11 +651,32 @@ impl Simulator {
 
     /// Kinetic + strain energy: 1/2 v^T M v + 1/2 q^T K q over the full DOFs (J).
     pub fn mechanical_energy(&self) -> f64 {
+        let (beam_kinetic, strain) = self.beam_energies();
+        self.mechanical_energy_with(beam_kinetic, strain)
+    }
+
+    /// [`Simulator::mechanical_energy`] from the beam's kinetic and strain energy (J).
+    fn mechanical_energy_with(&self, beam_kinetic: f64, strain: f64) -> f64 {
         let s = &self.state;
         0.5 * self.model.m_jj * s.theta_dot * s.theta_dot
             + s.theta_dot * dot(&self.model.m_jb, &s.v)
-            + 0.5 * self.model.m_bb.quad(&s.v)
-            + 0.5 * self.model.k_bb.quad(&s.q)
+            + beam_kinetic
+            + strain
+    }
+
+    /// The beam block's kinetic energy 1/2 v^T M_BB v and strain energy 1/2 q^T K_BB q (J):
+    /// from the modal coordinates when the state holds them (1/2 |eta'|^2 and
+    /// 1/2 sum omega_i^2 eta_i^2, O(N)), else the banded quadratic forms. The two agree to
+    /// round-off (the basis is M-orthonormal to ~eps nb).
+    fn beam_energies(&self) -> (f64, f64) {
+        let s = &self.state;
+        match &self.modal {
+            Some(b) if s.modal.len() == b.packed_len() => b.energies(&s.modal),
+            _ => (
+                0.5 * self.model.m_bb.quad(&s.v),
+                0.5 * self.model.k_bb.quad(&s.q),
+            ),
+        }
     }
 
     /// Index into the factor cache for step `dt`, factoring if needed.

@@ -252,7 +252,7 @@ impl Driver<'_> {
             if let Some(i) = self.inst_index(c) {
                 self.insts[i].1 = 0.0;
             }
-            if self.input.u8() % 4 == 0 {
+            if self.input.u8().is_multiple_of(4) {
                 return;
             }
             let st = f::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
@@ -293,7 +293,7 @@ impl Driver<'_> {
             0 => c"",
             _ => c"fuzz",
         };
-        let null_name = self.input.u8() % 8 == 0;
+        let null_name = self.input.u8().is_multiple_of(8);
         let ty = self.input.pick(&[
             fmi2Type_fmi2CoSimulation,
             fmi2Type_fmi2CoSimulation,
@@ -450,8 +450,8 @@ impl Driver<'_> {
         let c = self.component();
         let vrs = self.vr_list();
         let n = vrs.len();
-        let null_vr = self.input.u8() % 16 == 0;
-        let null_val = self.input.u8() % 16 == 0;
+        let null_vr = self.input.u8().is_multiple_of(16);
+        let null_val = self.input.u8().is_multiple_of(16);
         let vp = if null_vr { ptr::null() } else { vrs.as_ptr() };
         // SAFETY: arrays of n elements or NULL.
         let st = unsafe {
@@ -489,8 +489,8 @@ impl Driver<'_> {
         let c = self.component();
         let vrs = self.vr_list();
         let n = vrs.len();
-        let null_vr = self.input.u8() % 16 == 0;
-        let null_val = self.input.u8() % 16 == 0;
+        let null_vr = self.input.u8().is_multiple_of(16);
+        let null_val = self.input.u8().is_multiple_of(16);
         let vp = if null_vr { ptr::null() } else { vrs.as_ptr() };
         let mut reals = vec![0.0; n];
         let mut ints = vec![0; n];
@@ -545,8 +545,8 @@ impl Driver<'_> {
 
     fn get_state(&mut self) {
         let c = self.component();
-        let overwrite = self.input.u8() % 4 == 0 && !self.states.is_empty();
-        let null_slot = self.input.u8() % 16 == 0;
+        let overwrite = self.input.u8().is_multiple_of(4) && !self.states.is_empty();
+        let null_slot = self.input.u8().is_multiple_of(16);
         let k = self.input.u8() as usize;
         let mut s: fmi2FMUstate = if overwrite {
             self.states[k % self.states.len()].1
@@ -572,7 +572,7 @@ impl Driver<'_> {
 
     fn free_state(&mut self) {
         let c = self.component();
-        if self.states.is_empty() || self.input.u8() % 8 == 0 {
+        if self.states.is_empty() || self.input.u8().is_multiple_of(8) {
             let mut s: fmi2FMUstate = ptr::null_mut();
             let slot = if self.input.bool() {
                 ptr::null_mut()
@@ -600,7 +600,7 @@ impl Driver<'_> {
         let c = self.component();
         let s = self.state();
         let mut n = 0usize;
-        let null_size = self.input.u8() % 16 == 0;
+        let null_size = self.input.u8().is_multiple_of(16);
         // SAFETY: s is NULL, foreign or live; size pointer NULL or valid.
         let st = unsafe {
             f::fmi2SerializedFMUstateSize(c, s, if null_size { ptr::null_mut() } else { &mut n })
@@ -651,8 +651,8 @@ impl Driver<'_> {
             _ => {}
         }
         let mut s: fmi2FMUstate = ptr::null_mut();
-        let null_out = self.input.u8() % 16 == 0;
-        let null_buf = self.input.u8() % 16 == 0;
+        let null_out = self.input.u8().is_multiple_of(16);
+        let null_buf = self.input.u8().is_multiple_of(16);
         // SAFETY: bytes.len() readable bytes or NULL; out NULL or valid.
         let st = unsafe {
             f::fmi2DeSerializeFMUstate(
@@ -689,7 +689,7 @@ impl Driver<'_> {
                 ])
             })
             .collect();
-        let null_arr = self.input.u8() % 16 == 0;
+        let null_arr = self.input.u8().is_multiple_of(16);
         // SAFETY: cats.len() strings (or NULL array).
         let st = unsafe {
             f::fmi2SetDebugLogging(
@@ -705,7 +705,7 @@ impl Driver<'_> {
     fn status_functions(&mut self) {
         let c = self.component();
         let kind = self.input.pick(&KINDS);
-        let null = self.input.u8() % 8 == 0;
+        let null = self.input.u8().is_multiple_of(8);
         // SAFETY: out pointers NULL or valid.
         let st = unsafe {
             match self.input.u8() % 5 {

@@ -1118,4 +1118,26 @@ mod tests {
         s.modal.clear();
         sim.set_state(s).unwrap();
     }
+
+    /// The damped high modes decay towards 0; their coordinates are flushed to 0 while still
+    /// normal (`modal::TINY`), so a long run never computes with subnormal numbers (which
+    /// had made a 20 s run 40 times slower).
+    #[test]
+    fn long_runs_keep_no_subnormal_modal_coordinates() {
+        let p = Params {
+            static_friction_pos: 1e6,
+            static_friction_neg: -1e6,
+            ..Params::default()
+        };
+        let mut sim = Simulator::new(p).unwrap();
+        sim.advance(20.0, 0.0).unwrap();
+        let m = &sim.state().modal;
+        assert!(!m.is_empty());
+        assert!(m.iter().all(|x| *x == 0.0 || x.is_normal()), "{m:?}");
+        assert!(
+            m.iter().filter(|x| **x == 0.0).count() > 3 * 2,
+            "high modes flushed"
+        );
+        assert!(sim.state().q.iter().all(|x| *x == 0.0 || x.is_normal()));
+    }
 }

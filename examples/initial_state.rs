@@ -15,8 +15,8 @@ fn main() -> Result<(), String> {
         p.set_from_str(&a)?;
     }
     p.validate().map_err(|e| e.to_string())?;
-    let sim = Simulator::new(p).map_err(|e| e.to_string())?;
-    let s = sim.state();
+    let mut sim = Simulator::new(p).map_err(|e| e.to_string())?;
+    let s = sim.state().clone();
     let d = sim.derived();
     let v = serde_json::json!({
         "elements": sim.params().elements,

@@ -58,9 +58,10 @@ fn main() {
     sim.advance(steps as f64 * dt, 0.0).expect("advance");
     let el = t0.elapsed().as_secs_f64();
     let o = sim.outputs();
+    let taken = sim.state().steps;
     println!(
         "N={elements} slipping={slipping} steps={} {:.3} Msteps/s stuck={} tip={:e} hub={:e} E+D={:e} E0={:e}",
-        sim.state().steps,
+        taken,
         steps as f64 / el / 1e6,
         o.stuck,
         o.tip_deflection,

@@ -63,6 +63,30 @@ pub(crate) struct ModalBasis {
     c: Vec<f64>,
     /// g_i = phi_i^T M_JB (the hub coupling); 0 for the padding.
     g: Vec<f64>,
+    /// phi_i at the tip deflection DOF (m per unit eta); 0 for the padding.
+    tip: Vec<f64>,
+    /// Root curvature of phi_i (1/m per unit eta); 0 for the padding.
+    root: Vec<f64>,
+}
+
+/// The linear and quadratic functionals of the beam state that the outputs need, from the
+/// modal coordinates (see [`ModalBasis::functionals`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Functionals {
+    /// w(L) (m).
+    pub tip_q: f64,
+    /// w'(L) rate (m/s).
+    pub tip_v: f64,
+    /// Root curvature (1/m).
+    pub root_curvature: f64,
+    /// M_JB v (kg m^2/s).
+    pub m_jb_v: f64,
+    /// M_JB a (kg m^2/s^2).
+    pub m_jb_a: f64,
+    /// 1/2 v^T M_BB v (J).
+    pub kinetic: f64,
+    /// 1/2 q^T K_BB q (J).
+    pub strain: f64,
 }
 
 /// The diagonal Newmark matrix of one step size dt in modal coordinates.
@@ -121,6 +145,7 @@ impl ModalBasis {
         }
         let mut phi = vec![0.0; nb * np];
         let (mut k, mut c, mut g) = (vec![0.0; np], vec![0.0; np], vec![0.0; np]);
+        let (mut tip, mut root) = (vec![0.0; np], vec![0.0; np]);
         // X = M_BB Phi, column i = M_BB phi_i
         let mut x = Mat::<f64>::zeros(nb, nb);
         let mut mphi = vec![0.0; nb];
@@ -130,6 +155,8 @@ impl ModalBasis {
             k[i] = model.k_bb.quad(&s);
             c[i] = model.b1 + model.b2 * k[i];
             g[i] = crate::band::dot(&s, &model.m_jb);
+            tip[i] = s[model.tip()];
+            root[i] = model.root_curvature(&s);
             model.m_bb.mul_vec(&s, &mut mphi);
             for (j, v) in mphi.iter().enumerate() {
                 x[(j, i)] = *v;
@@ -191,6 +218,8 @@ impl ModalBasis {
             k,
             c,
             g,
+            tip,
+            root,
         })
     }
 
@@ -199,22 +228,36 @@ impl ModalBasis {
         3 * self.np
     }
 
-    /// The beam's kinetic and strain energy from packed modal coordinates (see
-    /// [`ModalState::store`]): 1/2 sum eta'_i^2 and 1/2 sum omega_i^2 eta_i^2 (J).
-    pub fn energies(&self, packed: &[f64]) -> (f64, f64) {
+    /// The outputs' functionals of the beam state from packed modal coordinates (see
+    /// [`ModalState::store`]): O(N) instead of the change of coordinates back. They equal
+    /// the same functionals of q = Phi eta, v, a to round-off; the energies are 1/2 |eta'|^2 and
+    /// 1/2 sum omega_i^2 eta_i^2 (the basis is M-orthonormal to ~eps nb).
+    pub fn functionals(&self, packed: &[f64]) -> Functionals {
         let np = self.np;
-        let (eta, rate) = (&packed[..np], &packed[np..2 * np]);
-        let (mut kinetic, mut strain) = (Lanes::ZERO, Lanes::ZERO);
-        for ((e, r), k) in lanes_of(eta)
-            .iter()
-            .zip(lanes_of(rate))
-            .zip(lanes_of(&self.k[..np]))
-        {
-            let (e, r) = (Lanes(*e), Lanes(*r));
-            kinetic = kinetic + r * r;
-            strain = strain + Lanes(*k) * (e * e);
+        let (eta, rate, acc) = (&packed[..np], &packed[np..2 * np], &packed[2 * np..3 * np]);
+        let z = Lanes::ZERO;
+        let (mut tq, mut tv, mut rc, mut gv, mut ga, mut ke, mut pe) = (z, z, z, z, z, z, z);
+        for b in 0..np / LANES {
+            let at = |x: &[f64]| Lanes(lanes_of(x)[b]);
+            let (e, r, a) = (at(eta), at(rate), at(acc));
+            let (tip, g) = (at(&self.tip), at(&self.g));
+            tq = tq + tip * e;
+            tv = tv + tip * r;
+            rc = rc + at(&self.root) * e;
+            gv = gv + g * r;
+            ga = ga + g * a;
+            ke = ke + r * r;
+            pe = pe + at(&self.k) * (e * e);
         }
-        (0.5 * kinetic.sum(), 0.5 * strain.sum())
+        Functionals {
+            tip_q: tq.sum(),
+            tip_v: tv.sum(),
+            root_curvature: rc.sum(),
+            m_jb_v: gv.sum(),
+            m_jb_a: ga.sum(),
+            kinetic: 0.5 * ke.sum(),
+            strain: 0.5 * pe.sum(),
+        }
     }
 
     /// A zeroed [`ModalState`] of the right size.

@@ -22,7 +22,7 @@ use crate::band::{ArrowSolver, dot};
 use crate::beam::BeamModel;
 use crate::friction::{Friction, Transition, TransitionKind};
 use crate::impact::{Impact, modal_impact};
-use crate::modal::{MODAL_MAX_DOFS, ModalBasis, ModalState, ModalStep};
+use crate::modal::{Functionals, MODAL_MAX_DOFS, ModalBasis, ModalState, ModalStep};
 use crate::modes::{Hub, Modes, modes};
 use crate::newmark::{Newmark, StepMatrix, StepSums, split_interval};
 use crate::params::{ParamError, Params};
@@ -284,6 +284,11 @@ pub struct Simulator {
     modal_enabled: bool,
     /// Modal coordinates during a run of modal steps (scratch).
     modal_state: ModalState,
+    /// Whether `state.q`, `v`, `a` lag behind `state.modal` (after modal steps; the way back
+    /// is taken only when something needs them, see [`Simulator::sync`]).
+    physical_stale: bool,
+    /// `physical_stale` of `backup`.
+    backup_stale: bool,
     state: State,
     initial_energy: f64,
     // scratch
@@ -356,6 +361,8 @@ impl Simulator {
             modal,
             modal_enabled: true,
             modal_state,
+            physical_stale: false,
+            backup_stale: false,
             friction: Friction::new(&params),
             newmark: Newmark {
                 gamma: params.newmark_gamma,
@@ -438,9 +445,28 @@ impl Simulator {
         self.initial_energy
     }
 
-    /// The state, as plain data.
-    pub fn state(&self) -> &State {
+    /// The state, as plain data (`&mut`: after modal steps, q, v, a are brought up to date
+    /// from the modal coordinates first).
+    pub fn state(&mut self) -> &State {
+        self.sync();
         &self.state
+    }
+
+    /// Every impact triggered so far.
+    pub fn impacts(&self) -> &[ImpactRecord] {
+        &self.state.impacts
+    }
+
+    /// Brings q, v, a up to date after modal steps (q = Phi eta, ...; O(N^2), once).
+    fn sync(&mut self) {
+        if !self.physical_stale {
+            return;
+        }
+        let basis = self.modal.as_ref().expect("modal basis");
+        self.modal_state.load(&self.state.modal);
+        let s = &mut self.state;
+        basis.leave(&mut self.modal_state, &mut s.q, &mut s.v, &mut s.a);
+        self.physical_stale = false;
     }
 
     /// Every stick/slip transition so far.
@@ -468,6 +494,7 @@ impl Simulator {
             return Err(SimError::Argument("state holds non-finite values".into()));
         }
         self.state = s;
+        self.physical_stale = false;
         Ok(())
     }
 
@@ -535,6 +562,7 @@ impl Simulator {
             )));
         }
         copy_state(&mut self.backup, &self.state);
+        self.backup_stale = self.physical_stale;
         let t_end = self.state.time + h;
         if inputs.impact_trigger && !self.state.impact_trigger {
             self.strike(inputs.impact_sphere_velocity);
@@ -562,12 +590,19 @@ impl Simulator {
                 Ok(k) => i += k,
                 Err(e) => {
                     std::mem::swap(&mut self.state, &mut self.backup);
+                    self.physical_stale = self.backup_stale;
                     return Err(e);
                 }
             }
         }
-        if !self.state.motion_is_finite() {
+        let finite = if self.physical_stale {
+            self.state.is_finite()
+        } else {
+            self.state.motion_is_finite()
+        };
+        if !finite {
             std::mem::swap(&mut self.state, &mut self.backup);
+            self.physical_stale = self.backup_stale;
             return Err(SimError::Numerical("state became non-finite".into()));
         }
         self.state.time = t_end;
@@ -577,9 +612,8 @@ impl Simulator {
     /// The outputs at the current state.
     pub fn outputs(&self) -> Outputs {
         let s = &self.state;
-        let tip = self.model.tip();
-        let (beam_ke, strain) = self.beam_energies();
-        let tau_drive = s.hub_torque - dot(&self.model.m_jb, &s.a);
+        let f = self.beam_functionals();
+        let tau_drive = s.hub_torque - f.m_jb_a;
         let friction = if s.stuck {
             -tau_drive
         } else {
@@ -588,16 +622,16 @@ impl Simulator {
         Outputs {
             hub_angle: s.theta,
             hub_speed: s.theta_dot,
-            tip_deflection: s.q[tip],
-            tip_deflection_rate: s.v[tip],
-            tip_position: self.params.L * s.theta + s.q[tip],
-            root_moment: self.model.ei * self.model.root_curvature(&s.q),
+            tip_deflection: f.tip_q,
+            tip_deflection_rate: f.tip_v,
+            tip_position: self.params.L * s.theta + f.tip_q,
+            root_moment: self.model.ei * f.root_curvature,
             hub_drive_torque: tau_drive,
             friction_torque: friction,
             stuck: s.stuck,
             stick_slip_transitions: s.transitions.len() as u64,
-            beam_kinetic_energy: beam_ke,
-            mechanical_energy: self.mechanical_energy_with(beam_ke, strain),
+            beam_kinetic_energy: f.kinetic,
+            mechanical_energy: self.mechanical_energy_with(&f),
             dissipated_energy: s.dissipated,
             motor_work: s.motor_work,
             impact_energy: s.impact_energy,
@@ -619,6 +653,7 @@ impl Simulator {
     /// The mechanical-energy change is booked in `impact_energy`. Returns the record, or None
     /// when the sphere does not reach the tip.
     pub fn strike(&mut self, v_sphere: f64) -> Option<ImpactRecord> {
+        self.sync();
         let s = &self.state;
         let u_tip = self.params.L * s.theta_dot + s.v[self.model.tip()];
         let v_rel = v_sphere - u_tip;
@@ -627,14 +662,14 @@ impl Simulator {
         }
         let zeta = impact_zetas(&self.params);
         let inc = modal_impact(&self.model, &self.clamped, &zeta, &self.params, v_rel);
-        let before = self.mechanical_energy();
+        let before = self.mechanical_energy_with(&self.physical_functionals());
         let s = &mut self.state;
         for i in 0..s.q.len() {
             s.q[i] += inc.q_b[i];
             s.v[i] += inc.v_b[i];
         }
         self.consistent_acceleration();
-        let energy = self.mechanical_energy() - before;
+        let energy = self.mechanical_energy_with(&self.physical_functionals()) - before;
         let rec = ImpactRecord {
             time: self.state.time,
             sphere_velocity: v_sphere,
@@ -651,31 +686,38 @@ impl Simulator {
 
     /// Kinetic + strain energy: 1/2 v^T M v + 1/2 q^T K q over the full DOFs (J).
     pub fn mechanical_energy(&self) -> f64 {
-        let (beam_kinetic, strain) = self.beam_energies();
-        self.mechanical_energy_with(beam_kinetic, strain)
+        self.mechanical_energy_with(&self.beam_functionals())
     }
 
-    /// [`Simulator::mechanical_energy`] from the beam's kinetic and strain energy (J).
-    fn mechanical_energy_with(&self, beam_kinetic: f64, strain: f64) -> f64 {
-        let s = &self.state;
-        0.5 * self.model.m_jj * s.theta_dot * s.theta_dot
-            + s.theta_dot * dot(&self.model.m_jb, &s.v)
-            + beam_kinetic
-            + strain
+    /// [`Simulator::mechanical_energy`] from the beam's functionals.
+    fn mechanical_energy_with(&self, f: &Functionals) -> f64 {
+        let w = self.state.theta_dot;
+        0.5 * self.model.m_jj * w * w + w * f.m_jb_v + f.kinetic + f.strain
     }
 
-    /// The beam block's kinetic energy 1/2 v^T M_BB v and strain energy 1/2 q^T K_BB q (J):
-    /// from the modal coordinates when the state holds them (1/2 |eta'|^2 and
-    /// 1/2 sum omega_i^2 eta_i^2, O(N)), else the banded quadratic forms. The two agree to
-    /// round-off (the basis is M-orthonormal to ~eps nb).
-    fn beam_energies(&self) -> (f64, f64) {
+    /// The beam-state functionals of the outputs: from the modal coordinates when the state
+    /// holds them (O(N), see [`ModalBasis::functionals`]), else from q, v, a (banded
+    /// quadratic forms). The two agree to round-off; which one is used depends only on the
+    /// state, so the outputs of a state do not depend on how it was reached.
+    fn beam_functionals(&self) -> Functionals {
         let s = &self.state;
         match &self.modal {
-            Some(b) if s.modal.len() == b.packed_len() => b.energies(&s.modal),
-            _ => (
-                0.5 * self.model.m_bb.quad(&s.v),
-                0.5 * self.model.k_bb.quad(&s.q),
-            ),
+            Some(b) if s.modal.len() == b.packed_len() => b.functionals(&s.modal),
+            _ => self.physical_functionals(),
+        }
+    }
+
+    /// [`Simulator::beam_functionals`] from q, v, a (which must be up to date).
+    fn physical_functionals(&self) -> Functionals {
+        let (s, m, tip) = (&self.state, &self.model, self.model.tip());
+        Functionals {
+            tip_q: s.q[tip],
+            tip_v: s.v[tip],
+            root_curvature: m.root_curvature(&s.q),
+            m_jb_v: dot(&m.m_jb, &s.v),
+            m_jb_a: dot(&m.m_jb, &s.a),
+            kinetic: 0.5 * m.m_bb.quad(&s.v),
+            strain: 0.5 * m.k_bb.quad(&s.q),
         }
     }
 
@@ -718,6 +760,7 @@ impl Simulator {
 
     /// Accelerations consistent with the current q, v and loads (M a = F - C v - K q).
     fn consistent_acceleration(&mut self) {
+        self.sync();
         let s = &mut self.state;
         s.modal.clear();
         Self::elastic_residual(&self.model, &s.q, &s.v, &mut self.r, &mut self.t1);
@@ -736,6 +779,7 @@ impl Simulator {
         if !self.state.stuck {
             return;
         }
+        self.sync();
         let tau_drive = self.state.hub_torque - dot(&self.model.m_jb, &self.state.a);
         self.break_away_at(tau_drive);
     }
@@ -764,6 +808,7 @@ impl Simulator {
 
     /// Slip -> stick check; switches configuration and books the hub's kinetic energy.
     fn check_stick(&mut self) {
+        self.sync();
         let s = &self.state;
         if s.stuck {
             return;
@@ -808,6 +853,7 @@ impl Simulator {
     /// One Newmark step of length dt in the current configuration, then the transition checks.
     /// The beam block runs in two fused sweeps ([`Newmark::fused_step`]); no allocation.
     fn step(&mut self, dt: f64) -> Result<(), SimError> {
+        self.sync();
         let fi = self.factor(dt)?;
         let (w_old, coulomb_old, hub) = self.predict_hub(dt);
         let mat = &self.factors[fi].mat;
@@ -859,11 +905,14 @@ impl Simulator {
         if let Some(e) = failure {
             return Err(e);
         }
-        let basis = self.modal.as_ref().expect("modal basis");
-        let s = &mut self.state;
-        self.modal_state.store(&mut s.modal);
-        basis.leave(&mut self.modal_state, &mut s.q, &mut s.v, &mut s.a);
-        self.transition(check);
+        self.modal_state.store(&mut self.state.modal);
+        // q, v, a are computed when something needs them (`sync`): the check below, a
+        // banded step, an impact, a torque change, `state()`
+        self.physical_stale = true;
+        if check != Check::Nothing {
+            self.sync();
+            self.transition(check);
+        }
         Ok(done)
     }
 
@@ -1091,8 +1140,8 @@ mod tests {
             kinds(&b),
             "the same transitions at the same steps"
         );
-        assert_eq!(a.state().impacts.len(), 1);
-        assert_eq!(a.state().impacts.len(), b.state().impacts.len());
+        assert_eq!(a.impacts().len(), 1);
+        assert_eq!(a.impacts().len(), b.impacts().len());
         for c in 0..4 {
             let scale = hb.iter().fold(0.0f64, |m, r| m.max(r[c].abs()));
             let worst = ha

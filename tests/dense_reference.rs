@@ -267,7 +267,7 @@ const RTOL_MODAL: f64 = 3e-10;
 const RTOL_MODAL_SLIPPING: f64 = 6e-9;
 
 /// Whether the run used modal coordinates as asked (the state keeps them after modal steps).
-fn check_path(sim: &Simulator, modal: bool) {
+fn check_path(sim: &mut Simulator, modal: bool) {
     assert!(sim.has_modal_basis(), "N = 15 has a modal basis");
     assert_eq!(!sim.state().modal.is_empty(), modal, "modal = {modal}");
 }
@@ -325,9 +325,9 @@ fn stuck_hub(modal: bool, rtol: f64) {
         for _ in 0..10 {
             r.step();
         }
+        let o = sim.outputs();
         let s = sim.state();
         assert!(s.stuck && s.theta == 0.0);
-        let o = sim.outputs();
         got.push(&s.q, &s.v, &[o.mechanical_energy, o.dissipated_energy]);
         want.push(&r.q, &r.v, &[r.mechanical_energy(), r.dissipated]);
         // the energy identity holds for the optimised solver on its own
@@ -338,7 +338,7 @@ fn stuck_hub(modal: bool, rtol: f64) {
         assert!((id - e0).abs() <= tol * e0, "identity {id} vs {e0}");
     }
     assert_eq!(sim.state().steps, 20_000);
-    check_path(&sim, modal);
+    check_path(&mut sim, modal);
     got.assert_close("stuck", ["q", "v", "energies"], &want, rtol);
 }
 
@@ -386,9 +386,9 @@ fn slipping_hub(modal: bool, rtol: f64) {
         for _ in 0..10 {
             r.step();
         }
+        let o = sim.outputs();
         let s = sim.state();
         assert!(!s.stuck);
-        let o = sim.outputs();
         let e_got = [o.mechanical_energy, o.dissipated_energy, o.motor_work];
         got.push(&s.q, &s.v, &e_got);
         want.push(
@@ -402,7 +402,7 @@ fn slipping_hub(modal: bool, rtol: f64) {
         let tol = if modal { rtol } else { 1e-11 };
         assert!((id - e0).abs() <= tol * e0, "identity {id} vs {e0}");
     }
-    check_path(&sim, modal);
+    check_path(&mut sim, modal);
     // the hub really moved: several radians under the constant torque
     assert!(
         sim.state().theta.abs() > 1.0,

@@ -41,12 +41,12 @@ struct ModalReference {
 }
 
 impl ModalReference {
-    fn new(sim: &Simulator) -> Self {
+    fn new(sim: &mut Simulator) -> Self {
+        let s = sim.state().clone();
         let model = sim.model();
         let nb = model.nb();
         let md = modes(model, Hub::Clamped, nb).unwrap();
         let m = model.m_bb.to_dense();
-        let s = sim.state();
         let eta0 = md
             .shapes
             .iter()
@@ -150,7 +150,7 @@ fn max_tip_error(p: &Params, dt: f64) -> f64 {
         ..p.clone()
     })
     .unwrap();
-    let exact = ModalReference::new(&sim);
+    let exact = ModalReference::new(&mut sim);
     let mut err: f64 = 0.0;
     for k in 1..=20 {
         sim.advance(0.005, 0.0).unwrap();
@@ -199,7 +199,7 @@ fn damped_stuck_transient_matches_the_exact_modal_solution() {
     let p = stuck(Params::default());
     let dt = p.internal_step;
     let mut sim = Simulator::new(p).unwrap();
-    let exact = ModalReference::new(&sim);
+    let exact = ModalReference::new(&mut sim);
     // the state at t = 0 is the impact state
     assert!((exact.tip(0.0) - sim.outputs().tip_deflection).abs() < 1e-15);
     let mut t = 0.0;

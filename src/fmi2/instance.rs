@@ -288,6 +288,12 @@ impl Cached {
         &mut self.sim
     }
 
+    /// The simulator's state. Bringing q, v, a up to date (see [`Simulator::state`]) does
+    /// not change the outputs, so they stay cached.
+    fn state(&mut self) -> &State {
+        self.sim.state()
+    }
+
     fn into_inner(self) -> Simulator {
         self.sim
     }
@@ -477,7 +483,7 @@ impl Instance {
                 transitions.len()
             ));
         }
-        for imp in sim.state().impacts.iter().skip(from.1) {
+        for imp in sim.impacts().iter().skip(from.1) {
             self.log.event(&format!(
                 "t = {}: impact of a sphere at {} m/s ({} m/s relative to the tip): \
                  restitution e = {}, impulse = {} N s, energy added = {} J",
@@ -493,7 +499,7 @@ impl Instance {
 
     /// How many events `sim` has recorded: (transitions, impacts).
     fn event_counts(sim: &Simulator) -> (usize, usize) {
-        (sim.transitions().len(), sim.state().impacts.len())
+        (sim.transitions().len(), sim.impacts().len())
     }
 
     /// The row of value reference `vr`, which must be of type `ty`.
@@ -701,7 +707,7 @@ impl Instance {
     }
 
     /// The instance as plain data (fmi2GetFMUstate).
-    pub fn snapshot(&self) -> Snapshot {
+    pub fn snapshot(&mut self) -> Snapshot {
         let before = matches!(self.mode, Mode::Instantiated | Mode::InitializationMode);
         Snapshot {
             mode: self.mode,
@@ -712,7 +718,7 @@ impl Instance {
             sim_state: if before {
                 None
             } else {
-                self.sim.as_ref().map(|s| s.get().state().clone())
+                self.sim.as_mut().map(|s| s.state().clone())
             },
         }
     }

@@ -1,5 +1,6 @@
 //! Internal Newmark steps per second, hub stuck and hub slipping, for N = 15, 60, 240 and 960
-//! elements (`cargo bench --bench newmark`). Criterion's "thrpt" is steps/s: one iteration
+//! elements (`cargo bench --bench newmark`), for N = 15 and 60 both in modal coordinates (the
+//! default up to 120 beam DOFs) and with the banded solve. Criterion's "thrpt" is steps/s: one iteration
 //! is one `Simulator::advance` over 100 internal steps of 1e-4 s (the per-call overhead of
 //! `advance` is thus included once per 100 steps).
 //!
@@ -95,18 +96,26 @@ fn steps(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(2));
     for config in [Config::Stuck, Config::Slipping] {
         for elements in [15u32, 60, 240, 960] {
-            let mut sim = simulator(config, elements);
-            let h = STEPS as f64 * sim.params().internal_step;
-            group.bench_function(BenchmarkId::new(config.name(), elements), |b| {
-                b.iter(|| {
-                    sim.advance(black_box(h), 0.0).expect("advance");
-                })
-            });
-            assert_eq!(
-                sim.outputs().stuck,
-                matches!(config, Config::Stuck),
-                "the configuration held during the benchmark"
-            );
+            // models with a modal basis (N <= 60) run both paths: modal (the default) and
+            // the banded solve
+            let modal = simulator(config, elements).has_modal_basis();
+            for on in [true, false].into_iter().filter(|&on| modal || !on) {
+                let mut sim = simulator(config, elements);
+                sim.set_modal_stepping(on);
+                let h = STEPS as f64 * sim.params().internal_step;
+                let path = if on { "modal" } else { "banded" };
+                let id = BenchmarkId::new(format!("{}/{path}", config.name()), elements);
+                group.bench_function(id, |b| {
+                    b.iter(|| {
+                        sim.advance(black_box(h), 0.0).expect("advance");
+                    })
+                });
+                assert_eq!(
+                    sim.outputs().stuck,
+                    matches!(config, Config::Stuck),
+                    "the configuration held during the benchmark"
+                );
+            }
         }
     }
     group.finish();

@@ -1,5 +1,6 @@
 //! Runs a fixed number of Newmark steps in one configuration, for profiling with callgrind or
-//! perf: `cargo run --release --example step_profile -- <elements> <stuck|slipping> <steps>`.
+//! perf: `cargo run --release --example step_profile -- <elements> <stuck|slipping> <steps>
+//! [banded]` (`banded`: the banded solve even where the model has a modal basis).
 //!
 //! "stuck" holds the hub (static friction limits +-1e6 N m); "slipping" frees it with zero
 //! static and dynamic friction and stick thresholds 0, so it never sticks again.
@@ -32,6 +33,7 @@ fn main() {
     let slipping = args.get(2).is_some_and(|s| s == "slipping");
     let steps: u64 = args.get(3).map_or(100_000, |s| s.parse().expect("steps"));
     let mut sim = Simulator::new(params(elements, slipping)).expect("valid parameters");
+    sim.set_modal_stepping(args.get(4).is_none_or(|s| s != "banded"));
     if !sim.state().q.iter().all(|x| x.is_finite()) {
         // the clamped modes (hence the impact) are not computable at this N (dense eigen
         // solve loses accuracy for large N): start from a static tip deflection of 0.1 mm

@@ -126,10 +126,16 @@ impl State {
         self.motion_is_finite() && transitions.chain(impacts).chain(modal).all(f64::is_finite)
     }
 
-    /// Whether the dynamic variables (every number but the event histories and the modal
-    /// coordinates, from which q, v, a are computed) are finite.
-    fn motion_is_finite(&self) -> bool {
-        let scalars = [
+    /// [`State::motion_is_finite`] for a state whose q, v, a lag behind the modal
+    /// coordinates: the scalars and the modal coordinates.
+    fn modal_motion_is_finite(&self) -> bool {
+        let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
+        finite(&self.scalars()) & finite(&self.modal)
+    }
+
+    /// The scalar dynamic variables.
+    fn scalars(&self) -> [f64; 10] {
+        [
             self.time,
             self.theta,
             self.theta_dot,
@@ -140,7 +146,13 @@ impl State {
             self.dissipated,
             self.motor_work,
             self.impact_energy,
-        ];
+        ]
+    }
+
+    /// Whether the dynamic variables (every number but the event histories and the modal
+    /// coordinates, from which q, v, a are computed) are finite.
+    fn motion_is_finite(&self) -> bool {
+        let scalars = self.scalars();
         // no early exit, so that the loops vectorise (this runs after every `advance`)
         let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
         [&scalars[..], &self.q, &self.v, &self.a]
@@ -561,7 +573,7 @@ impl Simulator {
                 "hub_torque = {hub_torque} must be finite"
             )));
         }
-        copy_state(&mut self.backup, &self.state);
+        copy_state(&mut self.backup, &self.state, self.physical_stale);
         self.backup_stale = self.physical_stale;
         let t_end = self.state.time + h;
         if inputs.impact_trigger && !self.state.impact_trigger {
@@ -596,7 +608,7 @@ impl Simulator {
             }
         }
         let finite = if self.physical_stale {
-            self.state.is_finite()
+            self.state.modal_motion_is_finite()
         } else {
             self.state.motion_is_finite()
         };
@@ -987,8 +999,10 @@ impl Simulator {
 }
 
 /// `dst = src`, reusing `dst`'s allocations (no allocation once the transition log's capacity
-/// suffices). Destructures `State` so that a new field cannot be forgotten.
-fn copy_state(dst: &mut State, src: &State) {
+/// suffices). Destructures `State` so that a new field cannot be forgotten. With `stale`, q, v,
+/// a lag behind the modal coordinates (see `Simulator::sync`) and are not copied: `dst` is
+/// then stale too.
+fn copy_state(dst: &mut State, src: &State, stale: bool) {
     let State {
         time,
         theta,
@@ -1014,9 +1028,11 @@ fn copy_state(dst: &mut State, src: &State) {
     dst.theta = *theta;
     dst.theta_dot = *theta_dot;
     dst.theta_ddot = *theta_ddot;
-    dst.q.clone_from(q);
-    dst.v.clone_from(v);
-    dst.a.clone_from(a);
+    if !stale {
+        dst.q.clone_from(q);
+        dst.v.clone_from(v);
+        dst.a.clone_from(a);
+    }
     dst.stuck = *stuck;
     dst.slip_dir = *slip_dir;
     dst.hub_torque = *hub_torque;
@@ -1188,5 +1204,28 @@ mod tests {
             "high modes flushed"
         );
         assert!(sim.state().q.iter().all(|x| *x == 0.0 || x.is_normal()));
+    }
+
+    /// A failed `advance` after modal steps (q, v, a not yet brought up to date) restores the
+    /// state, and the run continues exactly as one that never failed.
+    #[test]
+    fn a_failed_advance_after_modal_steps_changes_nothing() {
+        let mut a = Simulator::new(Params::default()).unwrap();
+        let mut b = Simulator::new(Params::default()).unwrap();
+        a.advance(0.05, 0.0).unwrap();
+        b.advance(0.05, 0.0).unwrap();
+        let before = format!("{:?}", a.outputs());
+        // a torque that overflows the hub's motion: the state becomes non-finite
+        assert!(matches!(
+            a.advance(1e-3, 1e308),
+            Err(SimError::Numerical(_))
+        ));
+        assert_eq!(format!("{:?}", a.outputs()), before);
+        for _ in 0..20 {
+            a.advance(1e-3, 0.01).unwrap();
+            b.advance(1e-3, 0.01).unwrap();
+        }
+        assert_eq!(format!("{:?}", a.outputs()), format!("{:?}", b.outputs()));
+        assert_eq!(a.state(), b.state());
     }
 }

@@ -174,7 +174,21 @@ def compare(dt: float, stop: float, osenv: dict, tmp: Path) -> dict:
         "tip_rel_diff_vs_numpy": rel_diff(tip_os, tip_np),
     }
     res["tip_max_abs_m"] = float(np.max(np.abs(tip_fx)))
+    # Tolerances (relative to the largest tip deflection). numpy runs the same recurrence in
+    # physical coordinates; flexarm runs it in clamped modal coordinates (N = 15): the two
+    # differ by per-step round-off adding up at most linearly, 1.5e-14 per step (see
+    # tests/dense_reference.rs), so steps * 1.5e-14. OpenSees keeps its own incremental
+    # bookkeeping (displacement increments summed over the run), which adds its round-off:
+    # the same bound times 10.
+    tol = 1.5e-14 * r_steps(dt, stop)
+    assert res["numpy"]["tip_rel_diff_vs_flexarm"] <= tol, (res["numpy"], tol)
+    assert res["opensees"]["tip_rel_diff_vs_flexarm"] <= 10 * tol, (res["opensees"], tol)
+    res["tolerance_numpy"], res["tolerance_opensees"] = tol, 10 * tol
     return res
+
+
+def r_steps(dt: float, stop: float) -> int:
+    return int(round(stop / dt))
 
 
 def markdown(results: list[dict], info: dict) -> str:
@@ -208,7 +222,8 @@ def markdown(results: list[dict], info: dict) -> str:
             f"| {i['q_rel_diff_numpy_vs_flexarm']:.1e}, {i['v_rel_diff_numpy_vs_flexarm']:.1e}, {i['a_rel_diff_numpy_vs_flexarm']:.1e} |"
         )
     lines.append("")
-    lines.append("Tip differences: max over the 4001 samples (every 1 ms) of |difference| / max |tip deflection|.")
+    lines.append("Tip differences: max over the 4001 samples (every 1 ms) of |difference| / max |tip deflection|; "
+                 "asserted below " + ", ".join(f"{r['tolerance_numpy']:.0e} (numpy) and {r['tolerance_opensees']:.0e} (OpenSees) at {r['dt']:g} s" for r in results) + ".")
     return "\n".join(lines)
 
 

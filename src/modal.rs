@@ -260,6 +260,41 @@ impl ModalBasis {
         }
     }
 
+    /// Accelerations consistent with eta, eta' (the modal model's equilibrium), in place in
+    /// packed coordinates. Stuck (`hub` None): eta''_i = r_i = -(omega_i^2 eta_i + c_i eta'_i).
+    /// Slipping (`hub` = the hub row's right-hand side tau + coulomb - Fv theta'): the mass
+    /// matrix is the arrow [[M_JJ, g^T], [g, I]], so theta'' = (r_theta - g^T r) /
+    /// (M_JJ - g^T g) and eta'' = r - g theta''. Returns theta'' (0 when stuck).
+    pub fn consistent_acceleration(&self, packed: &mut [f64], m_jj: f64, hub: Option<f64>) -> f64 {
+        let np = self.np;
+        let (q, rest) = packed.split_at_mut(np);
+        let (v, a) = rest.split_at_mut(np);
+        let (mut gr, mut gg) = (0.0, 0.0);
+        for i in 0..np {
+            a[i] = -(self.k[i] * q[i] + self.c[i] * v[i]);
+            gr += self.g[i] * a[i];
+            gg += self.g[i] * self.g[i];
+        }
+        let Some(r_theta) = hub else {
+            return 0.0;
+        };
+        let theta_ddot = (r_theta - gr) / (m_jj - gg);
+        for i in 0..np {
+            a[i] -= self.g[i] * theta_ddot;
+        }
+        theta_ddot
+    }
+
+    /// M_JB a for the accelerations the beam would have with the hub held (the stick test's
+    /// tau_drive), from packed coordinates, changing nothing.
+    pub fn held_m_jb_a(&self, packed: &[f64]) -> f64 {
+        let np = self.np;
+        let (q, v) = (&packed[..np], &packed[np..2 * np]);
+        (0..np)
+            .map(|i| self.g[i] * -(self.k[i] * q[i] + self.c[i] * v[i]))
+            .sum()
+    }
+
     /// A zeroed [`ModalState`] of the right size.
     pub fn state(&self) -> ModalState {
         let z = vec![0.0; self.np];

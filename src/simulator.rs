@@ -680,6 +680,8 @@ impl Simulator {
             s.q[i] += inc.q_b[i];
             s.v[i] += inc.v_b[i];
         }
+        // q, v changed here: the modal coordinates no longer describe them
+        s.modal.clear();
         self.consistent_acceleration();
         let energy = self.mechanical_energy_with(&self.physical_functionals()) - before;
         let rec = ImpactRecord {
@@ -772,9 +774,21 @@ impl Simulator {
 
     /// Accelerations consistent with the current q, v and loads (M a = F - C v - K q).
     fn consistent_acceleration(&mut self) {
-        self.sync();
+        if let Some(b) = &self.modal
+            && self.state.modal.len() == b.packed_len()
+        {
+            // in the modal coordinates, O(N); q, v, a follow when needed (`sync`)
+            let s = &mut self.state;
+            let hub = (!s.stuck).then(|| s.hub_torque + s.coulomb - self.model.fv * s.theta_dot);
+            s.theta_ddot = b.consistent_acceleration(&mut s.modal, self.model.m_jj, hub);
+            self.physical_stale = true;
+            return;
+        }
+        debug_assert!(
+            !self.physical_stale,
+            "q, v, a lag only behind valid modal coordinates"
+        );
         let s = &mut self.state;
-        s.modal.clear();
         Self::elastic_residual(&self.model, &s.q, &s.v, &mut self.r, &mut self.t1);
         if s.stuck {
             self.mass.block.solve_in_place(&mut self.r);
@@ -791,8 +805,7 @@ impl Simulator {
         if !self.state.stuck {
             return;
         }
-        self.sync();
-        let tau_drive = self.state.hub_torque - dot(&self.model.m_jb, &self.state.a);
+        let tau_drive = self.state.hub_torque - self.beam_functionals().m_jb_a;
         self.break_away_at(tau_drive);
     }
 
@@ -820,7 +833,6 @@ impl Simulator {
 
     /// Slip -> stick check; switches configuration and books the hub's kinetic energy.
     fn check_stick(&mut self) {
-        self.sync();
         let s = &self.state;
         if s.stuck {
             return;
@@ -830,21 +842,32 @@ impl Simulator {
         if s.theta_dot.abs() >= self.friction.w_stick {
             return;
         }
-        let beam_ke = 0.5 * self.model.m_bb.quad(&s.v);
-        if self.friction.sticks(s.theta_dot, beam_ke) {
+        let f = self.beam_functionals();
+        if self.friction.sticks(s.theta_dot, f.kinetic) {
             // Static friction must also be able to hold the hub: with the hub held, the beam's
             // reaction tau_drive has to lie within [Fs-, Fs+]; otherwise the hub would break
             // away again at once and the model would chatter at the step rate. It keeps
             // slipping (creeping) instead.
-            Self::elastic_residual(&self.model, &s.q, &s.v, &mut self.r, &mut self.t1);
-            self.mass.block.solve_in_place(&mut self.r);
-            let tau_drive = s.hub_torque - dot(&self.model.m_jb, &self.r);
+            let modal = match &self.modal {
+                Some(b) if s.modal.len() == b.packed_len() => Some(b),
+                _ => None,
+            };
+            let held_m_jb_a = match modal {
+                Some(b) => b.held_m_jb_a(&s.modal),
+                None => {
+                    // q, v are up to date (stale only while the modal coordinates are valid)
+                    Self::elastic_residual(&self.model, &s.q, &s.v, &mut self.r, &mut self.t1);
+                    self.mass.block.solve_in_place(&mut self.r);
+                    dot(&self.model.m_jb, &self.r)
+                }
+            };
+            let tau_drive = s.hub_torque - held_m_jb_a;
             if self.friction.breaks_away(tau_drive).is_some() {
                 return;
             }
             let w = s.theta_dot;
             // KE(full) - KE(stuck): what static friction absorbs when it catches the hub
-            let jump = 0.5 * self.model.m_jj * w * w + w * dot(&self.model.m_jb, &s.v);
+            let jump = 0.5 * self.model.m_jj * w * w + w * f.m_jb_v;
             let s = &mut self.state;
             s.dissipated += jump;
             s.transitions.push(Transition {
@@ -856,9 +879,17 @@ impl Simulator {
             s.theta_dot = 0.0;
             s.theta_ddot = 0.0;
             s.coulomb = 0.0;
-            // self.r holds the stuck configuration's consistent acceleration
-            s.a.copy_from_slice(&self.r);
-            s.modal.clear();
+            match modal {
+                Some(b) => {
+                    b.consistent_acceleration(&mut s.modal, self.model.m_jj, None);
+                    self.physical_stale = true;
+                }
+                None => {
+                    // self.r holds the stuck configuration's consistent acceleration
+                    s.a.copy_from_slice(&self.r);
+                    s.modal.clear();
+                }
+            }
         }
     }
 
@@ -921,10 +952,8 @@ impl Simulator {
         // q, v, a are computed when something needs them (`sync`): the check below, a
         // banded step, an impact, a torque change, `state()`
         self.physical_stale = true;
-        if check != Check::Nothing {
-            self.sync();
-            self.transition(check);
-        }
+        // the checks work on the modal coordinates too
+        self.transition(check);
         Ok(done)
     }
 

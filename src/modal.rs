@@ -13,10 +13,11 @@
 //! modes in [`LANES`] lanes (vectorised; the lane sums are added in a fixed order, so the result
 //! does not depend on the vector width), 552 instructions per step at N = 15 against 2,190 for
 //! the banded solve's two sequential sweeps. The price is the change of coordinates back,
-//! q_B = Phi eta for q, v and a after each run of steps (3 (2N)^2 multiply-adds), and the way
-//! in, eta = Psi q_B, when something other than a modal step has changed q, v, a (a banded step,
-//! a torque change, an impact, a stick/slip transition): otherwise the simulator keeps the
-//! modal coordinates in its [`crate::State`] and continues from them. [`crate::Simulator`]
+//! q_B = Phi eta for q, v and a (3 (2N)^2 multiply-adds), taken only when something needs
+//! them (an impact, a banded step, a snapshot; the outputs, torque changes and the stick/slip
+//! checks use the modal coordinates), and the way in, eta = Psi q_B, after something other
+//! than the modal path has changed q, v, a: otherwise the simulator keeps the modal
+//! coordinates in its [`crate::State`] and continues from them. [`crate::Simulator`]
 //! takes this path when an `advance` covers enough steps ([`worth_it`]) and the model has at
 //! most [`MODAL_MAX_DOFS`] beam DOFs, where the dense eigen-decomposition is accurate (see
 //! `modes`).
@@ -279,8 +280,8 @@ impl ModalBasis {
             return 0.0;
         };
         let theta_ddot = (r_theta - gr) / (m_jj - gg);
-        for i in 0..np {
-            a[i] -= self.g[i] * theta_ddot;
+        for (ai, gi) in a.iter_mut().zip(&self.g) {
+            *ai -= gi * theta_ddot;
         }
         theta_ddot
     }

@@ -779,7 +779,7 @@ impl Simulator {
         {
             // in the modal coordinates, O(N); q, v, a follow when needed (`sync`)
             let s = &mut self.state;
-            let hub = (!s.stuck).then(|| s.hub_torque + s.coulomb - self.model.fv * s.theta_dot);
+            let hub = (!s.stuck).then_some(s.hub_torque + s.coulomb - self.model.fv * s.theta_dot);
             s.theta_ddot = b.consistent_acceleration(&mut s.modal, self.model.m_jj, hub);
             self.physical_stale = true;
             return;

@@ -99,10 +99,11 @@ pub struct State {
     pub impact_energy: f64,
     /// Every triggered impact so far.
     pub impacts: Vec<ImpactRecord>,
-    /// The beam's clamped modal coordinates eta, eta', eta'' (see [`crate::modal`]) when the
-    /// last steps ran in modal coordinates and nothing has changed q, v, a since; empty
-    /// otherwise. q, v, a are then computed from them, and the next modal steps continue from
-    /// them instead of from q, v, a, so a saved and restored state continues bit-identically.
+    /// The beam's clamped modal coordinates eta, eta', eta'' (see [`crate::modal`], packed:
+    /// 3 x 2N rounded up to 8) when the last steps ran in modal coordinates and nothing but the
+    /// modal path has changed the beam since; empty otherwise. Then they are the beam's state:
+    /// q, v, a are computed from them ([`Simulator::state`] does so), the outputs and the
+    /// next modal steps use them, and a saved and restored state continues bit-identically.
     #[serde(default)]
     pub modal: Vec<f64>,
 }

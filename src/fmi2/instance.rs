@@ -185,16 +185,23 @@ impl Snapshot {
         }
         let e = &self.experiment;
         let u = &self.inputs;
+        // the optional ones by `match`, which reads a value only when there is one (an
+        // iterator chain over the Options compiled to a branch on the payload of a None, which
+        // valgrind reports as a use of uninitialised memory)
+        let optional_finite = |x: Option<f64>| match x {
+            Some(v) => v.is_finite(),
+            None => true,
+        };
         let finite = [
             u.hub_torque,
             u.impact_sphere_velocity,
             self.time,
             e.start_time,
         ]
-        .into_iter()
-        .chain(e.tolerance)
-        .chain(e.stop_time)
-        .all(f64::is_finite);
+        .iter()
+        .all(|x| x.is_finite())
+            && optional_finite(e.tolerance)
+            && optional_finite(e.stop_time);
         if !finite {
             return Err("an FMU state holds non-finite values".into());
         }

@@ -23,7 +23,8 @@ pub struct ParamArgs {
     /// JSON object of parameters, {"name": number, ...} (missing keys keep their defaults).
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
-    /// Override a parameter: --set name=value (repeatable), applied after --params.
+    /// Override a parameter: --set name=value (repeatable; a Boolean parameter takes true,
+    /// false, 1 or 0), applied after --params.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     pub set: Vec<String>,
 }

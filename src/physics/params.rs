@@ -363,15 +363,26 @@ impl Params {
         Ok(())
     }
 
-    /// Applies `name=value`, as given to `--set`.
+    /// Applies `name=value`, as given to `--set`: a number, or for a Boolean parameter also
+    /// `true` or `false` (1 and 0).
     pub fn set_from_str(&mut self, assignment: &str) -> Result<(), String> {
         let (name, value) = assignment
             .split_once('=')
             .ok_or_else(|| format!("--set expects name=value, got '{assignment}'"))?;
         let (name, value) = (name.trim(), value.trim());
-        let v: f64 = value
-            .parse()
-            .map_err(|_| format!("--set {name}: '{value}' is not a number"))?;
+        let boolean = Self::info(name).is_some_and(|i| i.kind == Kind::Boolean);
+        let v: f64 = match value {
+            "true" if boolean => 1.0,
+            "false" if boolean => 0.0,
+            _ => value.parse().map_err(|_| {
+                let expected = if boolean {
+                    "true, false, 1 or 0"
+                } else {
+                    "a number"
+                };
+                format!("--set {name}: '{value}' is not {expected}")
+            })?,
+        };
         self.set(name, v).map_err(|e| e.to_string())
     }
 
@@ -576,6 +587,17 @@ mod tests {
         q.set_from_str("viscous_friction=0.008").unwrap();
         assert_eq!(q.viscous_friction, 0.008);
         assert!(q.set_from_str("viscous_friction").is_err());
+        q.set_from_str("rotational_effects=true").unwrap();
+        assert!(q.rotational_effects);
+        q.set_from_str("rotational_effects = false").unwrap();
+        assert!(!q.rotational_effects);
+        q.set_from_str("rotational_effects=1").unwrap();
+        assert!(q.rotational_effects);
+        let e = q.set_from_str("rotational_effects=yes").unwrap_err();
+        assert!(e.contains("not true, false, 1 or 0"), "{e}");
+        let e = q.set_from_str("viscous_friction=true").unwrap_err();
+        assert!(e.contains("not a number"), "{e}");
+        q.rotational_effects = false;
         let back: Params = serde_json::from_str(&serde_json::to_string(&q).unwrap()).unwrap();
         assert_eq!(back, q);
     }

@@ -67,6 +67,21 @@ impl<const N: usize> Lanes<N> {
             .iter()
             .fold(f64::NEG_INFINITY, |m, &x| if x > m { x } else { m })
     }
+
+    /// [`Lanes::sum`] of a loop's accumulator, behind an optimisation barrier: a compiler
+    /// that sees through the accumulator to the sum may rearrange the loop into narrow
+    /// vectors and shuffles, which the barrier prevents. The result is the same bit for bit.
+    #[inline(always)]
+    pub fn accumulated_sum(self) -> f64 {
+        std::hint::black_box(self).sum()
+    }
+
+    /// [`Lanes::max_lane`] of a loop's accumulator, behind the barrier of
+    /// [`Lanes::accumulated_sum`].
+    #[inline(always)]
+    pub fn accumulated_max(self) -> f64 {
+        std::hint::black_box(self).max_lane()
+    }
 }
 
 impl Lanes<2> {

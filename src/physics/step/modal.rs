@@ -269,13 +269,13 @@ impl ModalBasis {
             pe = pe + at(&self.k) * (e * e);
         }
         Functionals {
-            tip_q: tq.sum(),
-            tip_v: tv.sum(),
-            root_curvature: rc.sum(),
-            m_jb_v: gv.sum(),
-            m_jb_a: ga.sum(),
-            kinetic: 0.5 * ke.sum(),
-            strain: 0.5 * pe.sum(),
+            tip_q: tq.accumulated_sum(),
+            tip_v: tv.accumulated_sum(),
+            root_curvature: rc.accumulated_sum(),
+            m_jb_v: gv.accumulated_sum(),
+            m_jb_a: ga.accumulated_sum(),
+            kinetic: 0.5 * ke.accumulated_sum(),
+            strain: 0.5 * pe.accumulated_sum(),
         }
     }
 
@@ -487,7 +487,7 @@ impl ModalBasis {
             }
         }
         let x_theta = if SLIP {
-            (r_theta - hr.sum()) / st.schur
+            (r_theta - hr.accumulated_sum()) / st.schur
         } else {
             0.0
         };
@@ -515,8 +515,8 @@ impl ModalBasis {
         (
             x_theta,
             StepSums {
-                damping_power: power.sum(),
-                m_jb_a: mja.sum(),
+                damping_power: power.accumulated_sum(),
+                m_jb_a: mja.accumulated_sum(),
             },
         )
     }

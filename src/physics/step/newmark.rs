@@ -250,7 +250,7 @@ impl Newmark {
             (qm, vm, q0, v0, zm) = (q0, v0, q1, v1, sw(z));
         }
         let x_theta = if SLIP {
-            (r_theta - hz.sum()) / mat.schur
+            (r_theta - hz.accumulated_sum()) / mat.schur
         } else {
             0.0
         };
@@ -280,8 +280,8 @@ impl Newmark {
         (
             x_theta,
             StepSums {
-                damping_power: power.sum(),
-                m_jb_a: mja.sum(),
+                damping_power: power.accumulated_sum(),
+                m_jb_a: mja.accumulated_sum(),
             },
         )
     }

@@ -265,15 +265,15 @@ impl RotatingBeam for ModalBeam<'_> {
             rc = rc + rowb * (gb + ub * lambda);
             ux = ux + ub * xb;
         }
-        let p_qv = p_qv.sum();
+        let p_qv = p_qv.accumulated_sum();
         let alpha_new = match row(p_qv) {
             Some((s, r)) => {
-                let rc = if rotation { rc.sum() } else { gh };
+                let rc = if rotation { rc.accumulated_sum() } else { gh };
                 let schur = s - rc;
                 if !schur.is_finite() || schur <= 0.0 {
                     return Err(FactorError::SchurNotPositive { value: schur });
                 }
-                (r + mu.0[0] * ux.sum() - rr.sum()) / schur
+                (r + mu.0[0] * ux.accumulated_sum() - rr.accumulated_sum()) / schur
             }
             None => alpha,
         };
@@ -291,8 +291,8 @@ impl RotatingBeam for ModalBeam<'_> {
             let terms = (Lanes(base[b]).max_abs(L::ZERO) + (ub * c0).max_abs(L::ZERO)) * ib;
             xmax = terms.max_abs(xb.max_abs(xmax));
         }
-        let scale = vmax.max_lane().max(dt * xmax.max_lane());
-        let change = relative(dt * dx.max_lane(), scale);
+        let scale = vmax.accumulated_max().max(dt * xmax.accumulated_max());
+        let change = relative(dt * dx.accumulated_max(), scale);
         std::mem::swap(&mut d.x, &mut d.x_new);
         Ok((alpha_new, p_qv, change))
     }
@@ -354,7 +354,7 @@ impl RotatingBeam for ModalBeam<'_> {
                 aa[b] = (axb * two - Lanes(aa[b])).0;
             }
         }
-        (power.sum(), gx.sum())
+        (power.accumulated_sum(), gx.accumulated_sum())
     }
 }
 
@@ -373,9 +373,81 @@ fn lanes_dot(x: &[f64], y: &[f64]) -> f64 {
     for (a, b) in x.iter().zip(y) {
         s = s + Lanes(*a) * Lanes(*b);
     }
-    s.sum()
+    s.accumulated_sum()
 }
 
 /// Modal coordinates below this magnitude are set to 0 after each step, as the modal step
 /// does (subnormal coordinates of decayed modes would slow every operation on them).
 const TINY: f64 = 1e-290;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::beam::{BeamModel, RotationalMatrices};
+    use crate::physics::linalg::SymBand;
+    use crate::physics::params::Params;
+    use crate::physics::step::newmark::Newmark;
+    use crate::physics::step::rotating::FreeHub;
+
+    /// The dispatched rotating step (AVX-512 or AVX here) and the baseline build agree bit
+    /// for bit over a run of steps (carried products), slipping and prescribed, for a model
+    /// whose product takes the register path (N = 15, 30 modes) and one that takes the
+    /// general loop (N = 20, 40 modes).
+    #[test]
+    fn the_dispatched_rotating_step_is_the_baseline_build() {
+        let nm = Newmark {
+            gamma: 0.5,
+            beta: 0.25,
+        };
+        for elements in [15, 20] {
+            let p = Params {
+                elements,
+                rotational_effects: true,
+                ..Params::default()
+            };
+            let mut md = BeamModel::new(&p);
+            md.set_rayleigh(8.77, 83.17, 0.001, 0.003);
+            let r = RotationalMatrices::new(&p, &md).unwrap();
+            let mut b = ModalBasis::new(&md).unwrap();
+            b.set_rotation(&SymBand::combine(1.0, &r.m_s, -1.0, &r.g_bb));
+            let (nb, dt) = (md.nb(), 1e-4);
+            let ms = b.step_matrix(&nm, md.m_jj, md.fv, dt).unwrap();
+            let f = |k: f64, s: f64| -> Vec<f64> {
+                (0..nb).map(|i| s * (k * (i as f64 + 1.0)).sin()).collect()
+            };
+            let (q, v, a) = (f(0.3, 1e-3), f(0.7, 1.0), f(1.1, 10.0));
+            for free in [true, false] {
+                let mut st = b.state();
+                b.enter(&q, &v, &a, &mut st);
+                let (mut base_st, mut data) = (st.clone(), ModalRotating::new(&b));
+                let mut base_data = data.clone();
+                let mut w = 3.0;
+                for _ in 0..5 {
+                    let hub = HubStep {
+                        dt,
+                        w0: w,
+                        alpha: 2.0,
+                        rotational: true,
+                        free: free.then_some(FreeHub {
+                            torque: 0.4,
+                            m_jj: md.m_jj,
+                            fv: md.fv,
+                            p0: 0.0,
+                        }),
+                    };
+                    let (sol, p0) = b.rotating_step(&mut data, &ms, &mut st, &hub).unwrap();
+                    let (base, base_p0) = b
+                        .rotating_step_impl(&mut base_data, &ms, &mut base_st, &hub)
+                        .unwrap();
+                    assert_eq!(format!("{sol:?} {p0:?}"), format!("{base:?} {base_p0:?}"));
+                    let (e, r, a) = st.coords_mut();
+                    let (be, br, ba) = base_st.coords_mut();
+                    for (x, y) in [(e, be), (r, br), (a, ba)] {
+                        assert!(x.iter().zip(&*y).all(|(x, y)| x.to_bits() == y.to_bits()));
+                    }
+                    w += dt * sol.alpha;
+                }
+            }
+        }
+    }
+}

@@ -9,6 +9,7 @@
 //!   option on; the modal and the banded step agree to round-off.
 
 use crate::common;
+use flexarm::physics::linalg::SymBand;
 use flexarm::physics::spin_up::SpinUp;
 use flexarm::{Inputs, Outputs, Params, Simulator};
 
@@ -87,6 +88,28 @@ fn peak(out: &[Outputs]) -> f64 {
 /// to round-off for the average-acceleration step (docs/model.md, "Energy").
 fn energy_residual(o: &Outputs, e0: f64) -> f64 {
     o.mechanical_energy + o.dissipated_energy - o.motor_work - o.impact_energy - e0
+}
+
+/// 1/2 |x|^T |B| |x| (B banded): the size of the terms of the quadratic form x^T B x / 2.
+fn abs_quad(b: &SymBand, x: &[f64]) -> f64 {
+    let (n, kd) = (b.n(), b.kd());
+    let mut s = 0.0;
+    for i in 0..n {
+        for j in i.saturating_sub(kd)..=(i + kd).min(n - 1) {
+            s += (b.get(i, j) * x[i] * x[j]).abs();
+        }
+    }
+    0.5 * s
+}
+
+/// The size of the terms of the beam's energies, 1/2 |q|^T |K| |q| + 1/2 |v|^T |M| |v| (J):
+/// evaluating E in floating point is exact only to a few eps of it, which for a fine mesh is
+/// far more than eps E (the strain energy of a smooth deflection is a small difference of
+/// large terms, their ratio growing like N^4).
+fn energy_terms(sim: &mut Simulator) -> f64 {
+    let (q, v) = (sim.state().q.clone(), sim.state().v.clone());
+    let m = sim.model();
+    abs_quad(&m.k_bb, &q) + abs_quad(&m.m_bb, &v)
 }
 
 /// Round-off bound of the energy balance after `steps` steps: each step adds a few rounding
@@ -186,7 +209,13 @@ fn kane_spin_up_against_the_references() {
 /// A hub under torque pulses (+1 N m, then -1 N m) that turn the arm at up to about half
 /// omega1 (so that the rotational terms matter) against Coulomb friction of 0.2 N m, with
 /// viscous friction, stopping and sticking between the pulses: the energy balance holds to
-/// round-off through slipping, the stick captures and the break-aways.
+/// round-off through slipping, the stick captures and the break-aways, in modal coordinates
+/// and in the banded step; and for N = 240 elements (no modal basis: the banded step, whose
+/// solve has the largest round-off floor) through the first pulse. The tolerance adds to the
+/// per-step bound the evaluation error of E, a few eps (4) of the terms of its quadratic
+/// forms (`energy_terms`), at the start and at the largest terms the run has passed (a state
+/// rounded while its terms are large carries that error on); at N = 240 these terms are up
+/// to about 1e9 times E, and the residual stays below 0.04 eps of them.
 #[test]
 fn energy_balance_with_rotational_effects_and_a_torque_input() {
     let p = Params {
@@ -199,34 +228,58 @@ fn energy_balance_with_rotational_effects_and_a_torque_input() {
         stick_hub_speed: 1e-2,
         ..Params::default()
     };
-    let mut sim = Simulator::new(p).unwrap();
-    let mut out = vec![sim.outputs()];
-    let mut speed: f64 = 0.0;
-    for k in 0..4000 {
-        let t = k as f64 * 1e-3;
-        let torque = match t {
-            t if t < 0.5 => 1.0,
-            t if (2.0..2.5).contains(&t) => -1.0,
-            _ => 0.0,
-        };
-        let inputs = Inputs {
-            hub_torque: torque,
-            ..Inputs::default()
-        };
-        sim.advance_inputs(1e-3, &inputs).unwrap();
-        let o = sim.outputs();
-        speed = speed.max(o.hub_speed.abs());
-        out.push(o);
-    }
-    let transitions = out.last().unwrap().stick_slip_transitions;
-    assert!(speed > 4.0, "the hub must turn fast: {speed} rad/s");
-    assert!(transitions >= 3, "stick/slip transitions: {transitions}");
-    let steps = sim.state().steps;
-    let tol = energy_tolerance(steps, &out);
-    let e0 = out[0].mechanical_energy;
-    for (k, o) in out.iter().enumerate() {
-        let r = energy_residual(o, e0);
-        assert!(r.abs() <= tol, "t = {} ms: residual {r} J > {tol} J", k);
+    let fine = Params {
+        elements: 240,
+        ..p.clone()
+    };
+    for (p, modal, milliseconds, min_transitions) in [
+        (&p, true, 4000, 3),
+        (&p, false, 4000, 3),
+        (&fine, false, 1000, 1),
+    ] {
+        let mut sim = Simulator::new(p.clone()).unwrap();
+        sim.set_modal_stepping(modal);
+        common::ensure_finite_state(&mut sim);
+        let mut out = vec![sim.outputs()];
+        let mut terms = vec![energy_terms(&mut sim)];
+        let mut speed: f64 = 0.0;
+        for k in 0..milliseconds {
+            let t = k as f64 * 1e-3;
+            let torque = match t {
+                t if t < 0.5 => 1.0,
+                t if (2.0..2.5).contains(&t) => -1.0,
+                _ => 0.0,
+            };
+            let inputs = Inputs {
+                hub_torque: torque,
+                ..Inputs::default()
+            };
+            sim.advance_inputs(1e-3, &inputs).unwrap();
+            let o = sim.outputs();
+            speed = speed.max(o.hub_speed.abs());
+            out.push(o);
+            terms.push(energy_terms(&mut sim));
+        }
+        let case = format!("N = {}, modal {modal}", p.elements);
+        let transitions = out.last().unwrap().stick_slip_transitions;
+        assert!(speed > 4.0, "{case}: the hub must turn fast: {speed} rad/s");
+        assert!(
+            transitions >= min_transitions,
+            "{case}: stick/slip transitions: {transitions}"
+        );
+        let steps = sim.state().steps;
+        let tol = energy_tolerance(steps, &out);
+        let e0 = out[0].mechanical_energy;
+        let mut largest_terms: f64 = 0.0;
+        for (k, o) in out.iter().enumerate() {
+            let r = energy_residual(o, e0);
+            largest_terms = largest_terms.max(terms[k]);
+            let tol = tol + 4.0 * common::EPS * (largest_terms + terms[0]);
+            assert!(
+                r.abs() <= tol,
+                "{case}, t = {k} ms: residual {r} J > {tol} J"
+            );
+        }
     }
 }
 

@@ -126,10 +126,31 @@ pub(crate) struct NodeRow {
 
 impl NodeRow {
     /// `y_p` from the neighbouring pairs and their swaps.
-    #[cfg(test)]
+    #[inline(always)]
     fn apply(&self, prev: (P2, P2), cur: (P2, P2), next: (P2, P2)) -> P2 {
         (self.diag.apply(cur.0, cur.1) + self.prev.apply(prev.0, prev.1))
             + self.next.apply(next.0, next.1)
+    }
+}
+
+/// `y = A x` from the node rows of A (gathered per node, no scatter), x and y of length 2n.
+pub(crate) fn node_mul(rows: &[NodeRow], x: &[f64], y: &mut [f64]) {
+    let (x, y) = (pairs(x), pairs_mut(y));
+    let n = rows.len();
+    assert!(x.len() == n && y.len() == n);
+    if n == 0 {
+        return;
+    }
+    let sw = |v: P2| (v, v.swap());
+    let (mut prev, mut cur) = (sw(P2::ZERO), sw(Lanes(x[0])));
+    for p in 0..n {
+        let next = if p + 1 < n {
+            sw(Lanes(x[p + 1]))
+        } else {
+            sw(P2::ZERO)
+        };
+        y[p] = rows[p].apply(prev, cur, next).0;
+        (prev, cur) = (cur, next);
     }
 }
 
@@ -178,9 +199,29 @@ impl NodeLdl {
     /// not positive definite.
     pub fn new(a: &SymBand) -> Result<Self, FactorError> {
         let n = check_node_band(a)?;
-        let mut nodes = vec![NodeFactor::default(); n];
+        let mut f = Self {
+            nodes: vec![NodeFactor::default(); n],
+        };
+        f.factor(a)?;
+        Ok(f)
+    }
+
+    /// Refactors for `a` (of the size factored before) in place, without allocating. On an
+    /// error the factor is not usable.
+    pub fn refactor(&mut self, a: &SymBand) -> Result<(), FactorError> {
+        let n = check_node_band(a)?;
+        if n != self.nodes.len() {
+            return Err(FactorError::NotNodeBlocks(format!(
+                "refactor of {} nodes with a matrix of {n}",
+                self.nodes.len()
+            )));
+        }
+        self.factor(a)
+    }
+
+    fn factor(&mut self, a: &SymBand) -> Result<(), FactorError> {
         let mut dinv_prev = [P2::ZERO; 2];
-        for (p, node) in nodes.iter_mut().enumerate() {
+        for (p, node) in self.nodes.iter_mut().enumerate() {
             let mut d = block(a, p, p);
             if p > 0 {
                 // D_p = A_p - E_p B_p^T with E_p = B_p D_{p-1}^-1
@@ -204,7 +245,7 @@ impl NodeLdl {
             node.dinv = M2::from_cols(inv);
             dinv_prev = inv;
         }
-        Ok(Self { nodes })
+        Ok(())
     }
 
     /// Forward substitution `L z = r`, in place (pairs).
@@ -218,8 +259,7 @@ impl NodeLdl {
     }
 
     /// `D^-1` and backward substitution `L^T x = D^-1 z`, in place (pairs).
-    #[cfg(test)]
-    fn backward(&self, x: &mut [[f64; 2]]) {
+    pub fn backward(&self, x: &mut [[f64; 2]]) {
         let mut xn = P2::ZERO;
         let mut e_next = M2::default();
         for (f, xp) in self.nodes.iter().zip(x.iter_mut()).rev() {
@@ -231,8 +271,7 @@ impl NodeLdl {
     }
 
     /// Solves `S x = b` in place (`x` holds `b`, length 2n).
-    #[cfg(test)]
-    fn solve_in_place(&self, x: &mut [f64]) {
+    pub fn solve_in_place(&self, x: &mut [f64]) {
         let xp = pairs_mut(x);
         self.forward(xp);
         self.backward(xp);
@@ -290,6 +329,17 @@ mod tests {
                 assert!((yp.0[l] - y[2 * p + l]).abs() < 1e-14, "{p} {l}");
             }
         }
+        let mut ym = vec![0.0; n];
+        node_mul(&rows, &b, &mut ym);
+        for i in 0..n {
+            assert!((ym[i] - y[i]).abs() < 1e-14, "node_mul {i}");
+        }
+        // refactoring in place gives the factor of the new matrix
+        let mut f = NodeLdl::new(&a).unwrap();
+        let mut a2 = a.clone();
+        a2.add(0, 0, 1.0);
+        f.refactor(&a2).unwrap();
+        assert_eq!(f, NodeLdl::new(&a2).unwrap());
         // a band with the (2p, 2p-3) slot set is refused
         a.add(4, 1, 0.1);
         assert!(NodeLdl::new(&a).is_err());

@@ -1,9 +1,12 @@
 //! The banded representation of the rotating step: physical coordinates, the factor of
-//! S(c_f) refactored when the iteration stops contracting.
+//! S(c_f) refactored when the iteration stops contracting. The beam block's factor and the
+//! products with A are in node-block form ([`crate::physics::linalg::node`]): 2x2 blocks per
+//! node, multiplications by the inverted pivot blocks instead of divisions in the sweeps.
 
 use super::{RotatingBeam, relative_change};
 use crate::physics::beam::BeamModel;
-use crate::physics::linalg::{ArrowSolver, FactorError, SymBand, dot};
+use crate::physics::linalg::node::{NodeLdl, NodeRow, node_mul, node_rows};
+use crate::physics::linalg::{FactorError, SymBand, dot};
 use crate::physics::step::newmark::Newmark;
 
 /// Step sizes that keep a factor (the internal step and a master's last partial step).
@@ -17,10 +20,23 @@ struct BandFactor {
     c: f64,
     /// S(0) = M + dt/2 C + dt^2/4 K.
     s0: SymBand,
-    /// The diagonal of S(0), for the size of a solution.
-    diag: Vec<f64>,
-    /// [[M_JJ + dt/2 Fv, M_JB], [M_JB^T, S(c_f)]], factored.
-    arrow: ArrowSolver,
+    /// 1 / the diagonal of S(0), for the size of a solution.
+    inv_diag: Vec<f64>,
+    /// S(c_f) = S(0) - c_f dt^2/4 A, factored.
+    ldl: NodeLdl,
+    /// y = S(c_f)^-1 M_JB^T, for the hub row's Schur complement.
+    y: Vec<f64>,
+    /// M_JB y (kg m^2).
+    m_jb_y: f64,
+}
+
+impl BandFactor {
+    /// The hub column's solve y = S^-1 M_JB^T and M_JB y for the current factor.
+    fn set_hub_column(&mut self, m_jb: &[f64]) {
+        self.y.copy_from_slice(m_jb);
+        self.ldl.solve_in_place(&mut self.y);
+        self.m_jb_y = dot(m_jb, &self.y);
+    }
 }
 
 /// The banded representation's data: A, the factors and scratch (no allocation per step once
@@ -29,6 +45,11 @@ struct BandFactor {
 pub(crate) struct BandedRotating {
     /// A = M_s - G (kg, kg m, kg m^2); None without rotational effects.
     pub a_bb: Option<SymBand>,
+    /// A in node rows, for the products of the step.
+    a_rows: Vec<NodeRow>,
+    /// K_BB and C_BB in node rows: the elastic residual and the damping power.
+    k_rows: Vec<NodeRow>,
+    c_rows: Vec<NodeRow>,
     factors: Vec<BandFactor>,
     current: usize,
     s_c: SymBand,
@@ -48,8 +69,15 @@ impl BandedRotating {
     /// rotational effects).
     pub fn new(model: &BeamModel, a_bb: Option<SymBand>) -> Self {
         let z = vec![0.0; model.nb()];
+        let a_rows = a_bb.as_ref().map_or_else(Vec::new, |a| {
+            node_rows(a).expect("A has the beam's node-block band")
+        });
+        let rows = |m: &SymBand| node_rows(m).expect("the beam's matrices have node blocks");
         Self {
             a_bb,
+            a_rows,
+            k_rows: rows(&model.k_bb),
+            c_rows: rows(&model.c_bb()),
             factors: Vec::with_capacity(CACHE),
             current: 0,
             s_c: model.k_bb.clone(),
@@ -89,22 +117,22 @@ impl BandedRotating {
             Some(i) => i,
             None => {
                 let s0 = nm.effective(&model.m_bb, &model.k_bb, model.b1, model.b2, dt);
-                let arrow = ArrowSolver::new(
-                    model.m_jj + 0.5 * dt * model.fv,
-                    &model.m_jb,
-                    s0.cholesky()?,
-                )?;
+                let ldl = NodeLdl::new(&s0)?;
                 if self.factors.len() == CACHE {
                     self.factors.remove(1);
                 }
-                let diag = (0..s0.n()).map(|i| s0.get(i, i)).collect();
-                self.factors.push(BandFactor {
+                let inv_diag = (0..s0.n()).map(|i| 1.0 / s0.get(i, i)).collect();
+                let mut f = BandFactor {
                     dt,
                     c: 0.0,
                     s0,
-                    diag,
-                    arrow,
-                });
+                    inv_diag,
+                    ldl,
+                    y: vec![0.0; model.nb()],
+                    m_jb_y: 0.0,
+                };
+                f.set_hub_column(&model.m_jb);
+                self.factors.push(f);
                 let i = self.factors.len() - 1;
                 if c != 0.0 && self.a_bb.is_some() {
                     self.refactor_at(model, i, c)?;
@@ -115,9 +143,14 @@ impl BandedRotating {
         for i in 0..q.len() {
             self.q_h[i] = q[i] + 0.5 * dt * v[i];
         }
-        model.elastic_residual(&self.q_h, v, &mut self.base, &mut self.t);
-        if let Some(a_bb) = &self.a_bb {
-            a_bb.mul_vec(&self.q_h, &mut self.a_qh);
+        // -K q_h - C v (as `BeamModel::elastic_residual`, in node rows)
+        node_mul(&self.k_rows, &self.q_h, &mut self.base);
+        node_mul(&self.c_rows, v, &mut self.t);
+        for (b, t) in self.base.iter_mut().zip(&self.t) {
+            *b = -*b - t;
+        }
+        if self.a_bb.is_some() {
+            node_mul(&self.a_rows, &self.q_h, &mut self.a_qh);
         }
         self.x.copy_from_slice(a);
         Ok(self.inertia_change(q))
@@ -131,8 +164,8 @@ impl BandedRotating {
             .expect("refactoring needs the rotational terms");
         self.s_c
             .set_combination(1.0, &f.s0, -c * f.dt * f.dt / 4.0, a);
-        f.arrow
-            .refactor(model.m_jj + 0.5 * f.dt * model.fv, &self.s_c)?;
+        f.ldl.refactor(&self.s_c)?;
+        f.set_hub_column(&model.m_jb);
         f.c = c;
         Ok(())
     }
@@ -185,8 +218,8 @@ impl RotatingBeam for BandedBeam<'_> {
             self.v[i] += dt * d.x[i];
             self.a[i] = 2.0 * d.x[i] - self.a[i];
         }
-        let power = m.b1 * m.m_bb.quad(&d.v_bar) + m.b2 * m.k_bb.quad(&d.v_bar);
-        (power, dot(&m.m_jb, &d.x))
+        node_mul(&d.c_rows, &d.v_bar, &mut d.t);
+        (dot(&d.v_bar, &d.t), dot(&m.m_jb, &d.x))
     }
 }
 
@@ -198,13 +231,11 @@ impl BandedBeam<'_> {
             d.q_bar[i] = d.q_h[i] + 0.25 * dt * dt * d.x[i];
             d.v_bar[i] = self.v[i] + 0.5 * dt * d.x[i];
         }
-        match &d.a_bb {
-            Some(a) => {
-                a.mul_vec(&d.q_bar, &mut d.u);
-                dot(&d.u, &d.v_bar)
-            }
-            None => 0.0,
+        if d.a_bb.is_none() {
+            return 0.0;
         }
+        node_mul(&d.a_rows, &d.q_bar, &mut d.u);
+        dot(&d.u, &d.v_bar)
     }
 
     /// The next iterate (see [`RotatingBeam::iterate`]): the plain fixed point, with the
@@ -226,19 +257,31 @@ impl BandedBeam<'_> {
             }
         }
         let alpha_new = match hub {
-            Some((s, r)) => f.arrow.solve_with_diagonal(s, r, &mut d.x_new)?,
+            Some((s, r)) => {
+                // the hub row s alpha + M_JB x = r by its Schur complement s - M_JB y
+                let schur = s - f.m_jb_y;
+                if !schur.is_finite() || schur <= 0.0 {
+                    return Err(FactorError::SchurNotPositive { value: schur });
+                }
+                let alpha = (r - dot(&f.y, &d.x_new)) / schur;
+                f.ldl.solve_in_place(&mut d.x_new);
+                for (xi, yi) in d.x_new.iter_mut().zip(&f.y) {
+                    *xi -= yi * alpha;
+                }
+                alpha
+            }
             None => {
                 for i in 0..nb {
                     d.x_new[i] -= self.model.m_jb[i] * alpha;
                 }
-                f.arrow.block.solve_in_place(&mut d.x_new);
+                f.ldl.solve_in_place(&mut d.x_new);
                 alpha
             }
         };
         // the size of x: of its terms before they cancel, from S's diagonal
         let mut terms = 0.0f64;
         for i in 0..nb {
-            let t = (d.base[i].abs() + (c * d.u[i]).abs()) / f.diag[i];
+            let t = (d.base[i].abs() + (c * d.u[i]).abs()) * f.inv_diag[i];
             terms = terms.max(t);
         }
         let change = relative_change(dt, &d.x_new, &d.x, self.v, terms);

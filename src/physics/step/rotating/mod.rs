@@ -19,7 +19,7 @@
 //! solves with a factor of S(c_f) and moves (c - c_f) A q_bar and the hub's scalar terms to
 //! the right-hand side; it contracts by about |c - c_f| dt^2/4 |S^-1 A|, and a representation
 //! that can refactor does so at the current c when an iteration shrinks the change by less
-//! than [`REFACTOR_RATIO`].
+//! than [`REFACTOR_RATIO`] and c_f is further than that (relative) from c.
 
 use crate::physics::linalg::FactorError;
 
@@ -33,6 +33,12 @@ pub(crate) use modal::ModalRotating;
 pub(crate) const REFACTOR_RATIO: f64 = 1e-3;
 /// Iterations after which a step gives up.
 pub(crate) const MAX_ITERATIONS: usize = 40;
+/// An iteration that shrinks the change by less than this factor does not contract: what it
+/// changes is round-off, when small enough (see [`ROUND_OFF_GUARD`]).
+pub(crate) const STAGNATION_RATIO: f64 = 0.5;
+/// The largest change accepted as a solve's round-off floor when refactoring cannot reduce
+/// it: half the digits of the new velocities.
+pub(crate) const ROUND_OFF_GUARD: f64 = 1.4901161193847656e-8;
 
 /// Why a rotating step failed.
 #[derive(Clone, Debug, PartialEq)]
@@ -151,7 +157,9 @@ pub(crate) trait RotatingBeam {
 ///
 /// Stops when an iteration changes the new velocities by round-off only (4 eps relative), or
 /// when the change it predicts for the next one (the change times the observed contraction)
-/// is that small; the hub's P_qv is then the last iterate's, which differs from the
+/// is that small, or when an iteration with the factor close enough to the speed product
+/// does not contract at all and changes less than [`ROUND_OFF_GUARD`] (the solve's
+/// round-off floor); the hub's P_qv is then the last iterate's, which differs from the
 /// solution's by that round-off.
 #[inline(always)]
 pub(crate) fn solve_step<B: RotatingBeam>(
@@ -193,7 +201,17 @@ pub(crate) fn solve_step<B: RotatingBeam>(
                 // the iteration's round-off floor
                 break;
             }
-            beam.refactor(hub.speed_product(alpha))?;
+            // The lag (c - c_f) A q_bar contracts by |c - c_f| / |c| times what it does
+            // without a factor at c (< 1 where the iteration converges at all): when that
+            // is below REFACTOR_RATIO, refactoring cannot help, and an iteration that does
+            // not contract at all is at the solve's round-off (which grows with the
+            // condition of S, to about 1e-12 for the banded step at N = 240).
+            let c_next = hub.speed_product(alpha);
+            if (c_next - beam.factor_c()).abs() > REFACTOR_RATIO * c_next.abs() {
+                beam.refactor(c_next)?;
+            } else if ratio >= STAGNATION_RATIO && change <= ROUND_OFF_GUARD {
+                break;
+            }
         }
         change_before = change;
     }

@@ -430,9 +430,17 @@ mod tests {
         let q = p.mass_per_length();
         let expect = p.hub_inertia + q * p.L.powi(3) / 3.0 + p.tip_mass * p.L * p.L;
         assert!((m.m_jj - expect).abs() < 1e-15);
-        // total beam + tip mass in M_BB along a rigid translation (w = 1, w' = 0), with the
-        // root node clamped: sum = q L - root-node share, checked via positivity only.
-        assert!(m.m_bb.quad(&r) > 0.0);
+        // the rigid line's kinetic energy: with the root slope (1 on the rigid line) the full
+        // assembly gives the beam's and the tip's inertia about the hub, M_JJ - J_H; the
+        // beam block lacks the root slope's row and column, element 1's entries (1, 1) and
+        // (2..3, 1) against r_0 = le, r_1 = 1.
+        let without_root =
+            m.m_jj - p.hub_inertia - 2.0 * (me[(2, 1)] * r[0] + me[(3, 1)] * r[1]) - me[(1, 1)];
+        let rmr = m.m_bb.quad(&r);
+        assert!(
+            (rmr - without_root).abs() <= 1e-14 * expect,
+            "{rmr} {without_root}"
+        );
     }
 
     /// The element matrices are symmetric, the stiffness has the two rigid-body modes of a

@@ -164,7 +164,12 @@ impl BandedRotating {
             .expect("refactoring needs the rotational terms");
         self.s_c
             .set_combination(1.0, &f.s0, -c * f.dt * f.dt / 4.0, a);
-        f.ldl.refactor(&self.s_c)?;
+        if let Err(e) = f.ldl.refactor(&self.s_c) {
+            // a failed factorisation leaves the factor unusable: the next step of this size
+            // factors afresh
+            self.factors.remove(i);
+            return Err(e);
+        }
         f.set_hub_column(&model.m_jb);
         f.c = c;
         Ok(())

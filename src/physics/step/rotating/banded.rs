@@ -3,9 +3,12 @@
 //! products with A are in node-block form ([`crate::physics::linalg::node`]): 2x2 blocks per
 //! node, multiplications by the inverted pivot blocks instead of divisions in the sweeps.
 
-use super::{RotatingBeam, relative_change};
+use super::{RotatingBeam, relative};
 use crate::physics::beam::BeamModel;
-use crate::physics::linalg::node::{NodeLdl, NodeRow, node_mul, node_rows};
+use crate::physics::linalg::lanes::Lanes;
+use crate::physics::linalg::node::{
+    M2, NodeLdl, NodeRow, P2, node_mul, node_rows, pairs, pairs_mut,
+};
 use crate::physics::linalg::{FactorError, SymBand, dot};
 use crate::physics::step::newmark::Newmark;
 
@@ -58,9 +61,7 @@ pub(crate) struct BandedRotating {
     base: Vec<f64>,
     x: Vec<f64>,
     x_new: Vec<f64>,
-    q_bar: Vec<f64>,
     v_bar: Vec<f64>,
-    u: Vec<f64>,
     t: Vec<f64>,
 }
 
@@ -86,9 +87,7 @@ impl BandedRotating {
             base: z.clone(),
             x: z.clone(),
             x_new: z.clone(),
-            q_bar: z.clone(),
             v_bar: z.clone(),
-            u: z.clone(),
             t: z,
         }
     }
@@ -199,9 +198,7 @@ impl RotatingBeam for BandedBeam<'_> {
         alpha: f64,
         row: impl Fn(f64) -> Option<(f64, f64)>,
     ) -> Result<(f64, f64, f64), FactorError> {
-        let p_qv = self.products(dt);
-        let (alpha_new, change) = self.solve(dt, c, alpha, row(p_qv))?;
-        Ok((alpha_new, p_qv, change))
+        self.sweep(dt, c, alpha, row)
     }
 
     fn factor_c(&self) -> f64 {
@@ -229,68 +226,92 @@ impl RotatingBeam for BandedBeam<'_> {
 }
 
 impl BandedBeam<'_> {
-    /// u = A q_bar for the current iterate x; returns P_qv = q_bar^T A v_bar (0 without A).
-    fn products(&mut self, dt: f64) -> f64 {
-        let d = &mut *self.data;
-        for i in 0..self.q.len() {
-            d.q_bar[i] = d.q_h[i] + 0.25 * dt * dt * d.x[i];
-            d.v_bar[i] = self.v[i] + 0.5 * dt * d.x[i];
-        }
-        if d.a_bb.is_none() {
-            return 0.0;
-        }
-        node_mul(&d.a_rows, &d.q_bar, &mut d.u);
-        dot(&d.u, &d.v_bar)
-    }
-
-    /// The next iterate (see [`RotatingBeam::iterate`]): the plain fixed point, with the
-    /// hub row (s, r) applied through the factor's Schur complement.
-    fn solve(
+    /// One iteration (see [`RotatingBeam::iterate`]) as two sweeps over the nodes: the plain
+    /// fixed point, with the hub row (s, r) applied through the factor's Schur complement.
+    ///
+    /// Forward: q_bar, v_bar and u = A q_bar (one node ahead), P_qv = u^T v_bar, the
+    /// right-hand side base + c_f A q_h + (c - c_f) u (minus M_JB^T alpha when prescribed),
+    /// M_JB y of it for the hub, the size of its terms, and the forward substitution. Then
+    /// the hub's alpha' and, backward, D^-1 and the back substitution, x' = S^-1 r - y alpha'
+    /// and the change.
+    fn sweep(
         &mut self,
         dt: f64,
         c: f64,
         alpha: f64,
-        hub: Option<(f64, f64)>,
-    ) -> Result<(f64, f64), FactorError> {
+        row: impl Fn(f64) -> Option<(f64, f64)>,
+    ) -> Result<(f64, f64, f64), FactorError> {
         let d = &mut *self.data;
         let f = &d.factors[d.current];
-        let nb = self.q.len();
-        d.x_new.copy_from_slice(&d.base);
-        if d.a_bb.is_some() {
-            for i in 0..nb {
-                d.x_new[i] += f.c * d.a_qh[i] + (c - f.c) * d.u[i];
+        let rotational = d.a_bb.is_some();
+        let hub = row(0.0).is_some();
+        let nodes = &f.ldl.nodes;
+        let n = nodes.len();
+        let (q_h, base, a_qh, x) = (pairs(&d.q_h), pairs(&d.base), pairs(&d.a_qh), pairs(&d.x));
+        let (v, y, m_jb) = (pairs(self.v), pairs(&f.y), pairs(&self.model.m_jb));
+        let inv_diag = pairs(&f.inv_diag);
+        let x_new = pairs_mut(&mut d.x_new);
+        let (cq, cv) = (P2::splat(0.25 * dt * dt), P2::splat(0.5 * dt));
+        let (cf, dc, cc) = (P2::splat(f.c), P2::splat(c - f.c), P2::splat(c));
+        let q_bar = |p: usize| {
+            if p < n {
+                Lanes(q_h[p]) + Lanes(x[p]) * cq
+            } else {
+                P2::ZERO
             }
+        };
+        let (mut qm, mut q0) = (P2::ZERO, q_bar(0));
+        let (mut p_qv, mut yr, mut terms, mut zm) = (P2::ZERO, P2::ZERO, P2::ZERO, P2::ZERO);
+        for p in 0..n {
+            let q1 = q_bar(p + 1);
+            let mut r = Lanes(base[p]);
+            let mut size = r.max_abs(P2::ZERO);
+            if rotational {
+                let a = &d.a_rows[p];
+                let u = (a.diag.mul(q0) + a.prev.mul(qm)) + a.next.mul(q1);
+                p_qv = p_qv + u * (Lanes(v[p]) + Lanes(x[p]) * cv);
+                r = r + (Lanes(a_qh[p]) * cf + u * dc);
+                size = size + (u * cc).max_abs(P2::ZERO);
+            }
+            if hub {
+                yr = yr + Lanes(y[p]) * r;
+            } else {
+                r = r - Lanes(m_jb[p]) * P2::splat(alpha);
+            }
+            // the size of x: of its terms before they cancel, from S's diagonal
+            terms = (size * Lanes(inv_diag[p])).max_abs(terms);
+            let z = r - nodes[p].e.mul(zm);
+            x_new[p] = z.0;
+            (zm, qm, q0) = (z, q0, q1);
         }
-        let alpha_new = match hub {
+        let p_qv = p_qv.accumulated_sum();
+        let alpha_new = match row(p_qv) {
             Some((s, r)) => {
                 // the hub row s alpha + M_JB x = r by its Schur complement s - M_JB y
                 let schur = s - f.m_jb_y;
                 if !schur.is_finite() || schur <= 0.0 {
                     return Err(FactorError::SchurNotPositive { value: schur });
                 }
-                let alpha = (r - dot(&f.y, &d.x_new)) / schur;
-                f.ldl.solve_in_place(&mut d.x_new);
-                for (xi, yi) in d.x_new.iter_mut().zip(&f.y) {
-                    *xi -= yi * alpha;
-                }
-                alpha
+                (r - yr.accumulated_sum()) / schur
             }
-            None => {
-                for i in 0..nb {
-                    d.x_new[i] -= self.model.m_jb[i] * alpha;
-                }
-                f.ldl.solve_in_place(&mut d.x_new);
-                alpha
-            }
+            None => alpha,
         };
-        // the size of x: of its terms before they cancel, from S's diagonal
-        let mut terms = 0.0f64;
-        for i in 0..nb {
-            let t = (d.base[i].abs() + (c * d.u[i]).abs()) * f.inv_diag[i];
-            terms = terms.max(t);
+        let at = P2::splat(if hub { alpha_new } else { 0.0 });
+        let (mut wn, mut e_next) = (P2::ZERO, M2::default());
+        let (mut dx, mut xmax, mut vmax) = (P2::ZERO, P2::ZERO, P2::ZERO);
+        for p in (0..n).rev() {
+            let w = nodes[p].dinv.mul(Lanes(x_new[p])) - e_next.apply_t(wn);
+            (wn, e_next) = (w, nodes[p].e);
+            let xn = w - Lanes(y[p]) * at;
+            x_new[p] = xn.0;
+            dx = (xn - Lanes(x[p])).max_abs(dx);
+            xmax = xn.max_abs(xmax);
+            vmax = Lanes(v[p]).max_abs(vmax);
         }
-        let change = relative_change(dt, &d.x_new, &d.x, self.v, terms);
+        let size = xmax.accumulated_max().max(terms.accumulated_max());
+        let scale = vmax.accumulated_max().max(dt * size);
+        let change = relative(dt * dx.accumulated_max(), scale);
         std::mem::swap(&mut d.x, &mut d.x_new);
-        Ok((alpha_new, change))
+        Ok((alpha_new, p_qv, change))
     }
 }

@@ -224,23 +224,7 @@ pub(crate) fn solve_step<B: RotatingBeam>(
     })
 }
 
-/// Largest magnitude of a slice.
-pub(super) fn max_abs(x: &[f64]) -> f64 {
-    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
-}
-
 /// `d` relative to `scale` (0 when `d` is).
 pub(super) fn relative(d: f64, scale: f64) -> f64 {
     if d == 0.0 { 0.0 } else { d / scale }
-}
-
-/// dt |x' - x| relative to the size of the new velocities v + dt x' (`terms`: the size of
-/// the terms of x before they cancel).
-pub(super) fn relative_change(dt: f64, x_new: &[f64], x: &[f64], v: &[f64], terms: f64) -> f64 {
-    let dx = x_new
-        .iter()
-        .zip(x)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-    let size = max_abs(x_new).max(terms);
-    relative(dt * dx, max_abs(v).max(dt * size))
 }

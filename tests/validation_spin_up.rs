@@ -214,8 +214,7 @@ fn kane_spin_up_against_the_references() {
 /// solve has the largest round-off floor) through the first pulse. The tolerance adds to the
 /// per-step bound the evaluation error of E, a few eps (4) of the terms of its quadratic
 /// forms (`energy_terms`), at the start and at the largest terms the run has passed (a state
-/// rounded while its terms are large carries that error on); at N = 240 these terms are up
-/// to about 1e9 times E, and the residual stays below 0.04 eps of them.
+/// rounded while its terms are large carries that error on).
 #[test]
 fn energy_balance_with_rotational_effects_and_a_torque_input() {
     let p = Params {

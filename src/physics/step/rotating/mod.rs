@@ -37,7 +37,7 @@ pub(crate) const MAX_ITERATIONS: usize = 40;
 /// changes is round-off, when small enough (see [`ROUND_OFF_GUARD`]).
 pub(crate) const STAGNATION_RATIO: f64 = 0.5;
 /// The largest change accepted as a solve's round-off floor when refactoring cannot reduce
-/// it: half the digits of the new velocities.
+/// it: half the digits of the new velocities, sqrt(eps).
 pub(crate) const ROUND_OFF_GUARD: f64 = 1.4901161193847656e-8;
 
 /// Why a rotating step failed.
@@ -205,7 +205,7 @@ pub(crate) fn solve_step<B: RotatingBeam>(
             // without a factor at c (< 1 where the iteration converges at all): when that
             // is below REFACTOR_RATIO, refactoring cannot help, and an iteration that does
             // not contract at all is at the solve's round-off (which grows with the
-            // condition of S, to about 1e-12 for the banded step at N = 240).
+            // condition of S).
             let c_next = hub.speed_product(alpha);
             if (c_next - beam.factor_c()).abs() > REFACTOR_RATIO * c_next.abs() {
                 beam.refactor(c_next)?;

@@ -5,7 +5,10 @@
 //!
 //! - stuck: static friction limits +-1e4 N m (the clamped beam; the option changes nothing);
 //! - slipping: no Coulomb friction and no stick thresholds, after the paper's impact the hub
-//!   turns at about 1 rad/s (the full 2N + 1 DOF system with the rotational terms);
+//!   turns at about 1 rad/s (the full 2N + 1 DOF system with the rotational terms), slowed
+//!   by viscous friction over the benchmark's run;
+//! - spinning: the same without viscous friction, started at 5 rad/s: the hub keeps its
+//!   speed while the beam's vibration decays (a steady spin);
 //! - prescribed: the drive accelerates the hub at +-20 rad/s^2 (the sign flips every
 //!   iteration) about 5 rad/s, so that the speed, and with it the effective matrix, changes
 //!   every step (the spin-up's case); and at the constant speed 5 rad/s.
@@ -36,6 +39,18 @@ fn cases(elements: u32, rotational_effects: bool) -> Vec<(&'static str, Params, 
             with(common::frictionless_hub(), false),
             0.0,
             0.0,
+        ),
+        (
+            "spinning",
+            with(
+                Params {
+                    viscous_friction: 0.0,
+                    ..common::frictionless_hub()
+                },
+                false,
+            ),
+            0.0,
+            5.0,
         ),
         (
             "prescribed_accelerating",

@@ -193,12 +193,12 @@ impl RotatingBeam for BandedBeam<'_> {
     fn iterate(
         &mut self,
         dt: f64,
-        _w0: f64,
+        w0: f64,
         c: f64,
         alpha: f64,
         row: impl Fn(f64) -> Option<(f64, f64)>,
     ) -> Result<(f64, f64, f64), FactorError> {
-        self.sweep(dt, c, alpha, row)
+        self.sweep(dt, w0, c, alpha, row)
     }
 
     fn factor_c(&self) -> f64 {
@@ -237,6 +237,7 @@ impl BandedBeam<'_> {
     fn sweep(
         &mut self,
         dt: f64,
+        w0: f64,
         c: f64,
         alpha: f64,
         row: impl Fn(f64) -> Option<(f64, f64)>,
@@ -297,6 +298,10 @@ impl BandedBeam<'_> {
             None => alpha,
         };
         let at = P2::splat(if hub { alpha_new } else { 0.0 });
+        // the size of the new velocities: of the beam's absolute motion, the elastic rates
+        // and the rigid rotation's (x theta' for a deflection at x, theta' for a slope)
+        let w_size = w0.abs().max((w0 + dt * alpha_new).abs());
+        let le = self.model.le;
         let (mut wn, mut e_next) = (P2::ZERO, M2::default());
         let (mut dx, mut xmax, mut vmax) = (P2::ZERO, P2::ZERO, P2::ZERO);
         for p in (0..n).rev() {
@@ -306,7 +311,8 @@ impl BandedBeam<'_> {
             x_new[p] = xn.0;
             dx = (xn - Lanes(x[p])).max_abs(dx);
             xmax = xn.max_abs(xmax);
-            vmax = Lanes(v[p]).max_abs(vmax);
+            let rigid = Lanes([(p + 1) as f64 * le * w_size, w_size]);
+            vmax = rigid.max_abs(Lanes(v[p]).max_abs(vmax));
         }
         let size = xmax.accumulated_max().max(terms.accumulated_max());
         let scale = vmax.accumulated_max().max(dt * size);

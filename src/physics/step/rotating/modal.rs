@@ -280,6 +280,10 @@ impl RotatingBeam for ModalBeam<'_> {
         // x' = (r - col alpha') / s; the size of x: of its terms before they cancel (a
         // steady state under centrifugal load has x ~ 0 from terms ~ K q)
         let at = L::splat(alpha_new);
+        // the size of the new velocities: of the beam's absolute motion, the elastic rates
+        // and the rigid rotation's (g theta', g = Phi^T M_JB the modal coordinates of the
+        // rigid line's mass)
+        let w_size = L::splat(w0.abs().max((w0 + dt * alpha_new).abs()));
         let (mut dx, mut vmax, mut xmax) = (L::ZERO, L::ZERO, L::ZERO);
         for b in 0..nc {
             let (ub, ib) = (Lanes(u[b]), Lanes(inv_s[b]));
@@ -287,7 +291,7 @@ impl RotatingBeam for ModalBeam<'_> {
             let xb = (Lanes(xn[b]) - col * at) * ib;
             xn[b] = xb.0;
             dx = (xb - Lanes(x[b])).max_abs(dx);
-            vmax = Lanes(r[b]).max_abs(vmax);
+            vmax = (Lanes(g[b]) * w_size).max_abs(Lanes(r[b]).max_abs(vmax));
             let terms = (Lanes(base[b]).max_abs(L::ZERO) + (ub * c0).max_abs(L::ZERO)) * ib;
             xmax = terms.max_abs(xb.max_abs(xmax));
         }

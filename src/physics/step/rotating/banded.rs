@@ -299,9 +299,10 @@ impl BandedBeam<'_> {
         };
         let at = P2::splat(if hub { alpha_new } else { 0.0 });
         // the size of the new velocities: of the beam's absolute motion, the elastic rates
-        // and the rigid rotation's (x theta' for a deflection at x, theta' for a slope)
+        // and the rigid rotation's (x theta' for a deflection at x, theta' for a slope; the
+        // largest at the tip)
         let w_size = w0.abs().max((w0 + dt * alpha_new).abs());
-        let le = self.model.le;
+        let rigid = (n as f64 * self.model.le * w_size).max(w_size);
         let (mut wn, mut e_next) = (P2::ZERO, M2::default());
         let (mut dx, mut xmax, mut vmax) = (P2::ZERO, P2::ZERO, P2::ZERO);
         for p in (0..n).rev() {
@@ -311,11 +312,10 @@ impl BandedBeam<'_> {
             x_new[p] = xn.0;
             dx = (xn - Lanes(x[p])).max_abs(dx);
             xmax = xn.max_abs(xmax);
-            let rigid = Lanes([(p + 1) as f64 * le * w_size, w_size]);
-            vmax = rigid.max_abs(Lanes(v[p]).max_abs(vmax));
+            vmax = Lanes(v[p]).max_abs(vmax);
         }
         let size = xmax.accumulated_max().max(terms.accumulated_max());
-        let scale = vmax.accumulated_max().max(dt * size);
+        let scale = vmax.accumulated_max().max(rigid).max(dt * size);
         let change = relative(dt * dx.accumulated_max(), scale);
         std::mem::swap(&mut d.x, &mut d.x_new);
         Ok((alpha_new, p_qv, change))

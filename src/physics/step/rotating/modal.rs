@@ -32,6 +32,8 @@ pub(crate) struct ModalRotating {
     a_x: Vec<f64>,
     /// Whether `a_eta` holds the products of the state.
     carried: bool,
+    /// max |g_i| (sqrt(kg) m): the modal size of the rigid rotation per unit hub speed.
+    g_max: f64,
     /// Iterations of the current step so far.
     iteration: usize,
 }
@@ -49,6 +51,11 @@ impl ModalRotating {
             a_eta: [z.clone(), z.clone(), z.clone()],
             a_x: z,
             carried: false,
+            g_max: basis
+                .diagonals()
+                .3
+                .iter()
+                .fold(0.0, |m: f64, g| m.max(g.abs())),
             iteration: 0,
         }
     }
@@ -282,8 +289,8 @@ impl RotatingBeam for ModalBeam<'_> {
         let at = L::splat(alpha_new);
         // the size of the new velocities: of the beam's absolute motion, the elastic rates
         // and the rigid rotation's (g theta', g = Phi^T M_JB the modal coordinates of the
-        // rigid line's mass)
-        let w_size = L::splat(w0.abs().max((w0 + dt * alpha_new).abs()));
+        // rigid line's mass; its largest entry times the hub speed)
+        let rigid = d.g_max * w0.abs().max((w0 + dt * alpha_new).abs());
         let (mut dx, mut vmax, mut xmax) = (L::ZERO, L::ZERO, L::ZERO);
         for b in 0..nc {
             let (ub, ib) = (Lanes(u[b]), Lanes(inv_s[b]));
@@ -291,11 +298,14 @@ impl RotatingBeam for ModalBeam<'_> {
             let xb = (Lanes(xn[b]) - col * at) * ib;
             xn[b] = xb.0;
             dx = (xb - Lanes(x[b])).max_abs(dx);
-            vmax = (Lanes(g[b]) * w_size).max_abs(Lanes(r[b]).max_abs(vmax));
+            vmax = Lanes(r[b]).max_abs(vmax);
             let terms = (Lanes(base[b]).max_abs(L::ZERO) + (ub * c0).max_abs(L::ZERO)) * ib;
             xmax = terms.max_abs(xb.max_abs(xmax));
         }
-        let scale = vmax.accumulated_max().max(dt * xmax.accumulated_max());
+        let scale = vmax
+            .accumulated_max()
+            .max(rigid)
+            .max(dt * xmax.accumulated_max());
         let change = relative(dt * dx.accumulated_max(), scale);
         std::mem::swap(&mut d.x, &mut d.x_new);
         Ok((alpha_new, p_qv, change))

@@ -2,7 +2,7 @@
 //! banded beam block.
 
 use super::band::{BandCholesky, SymBand};
-use super::{FactorError, dot};
+use super::{FactorError, dot, positive_schur};
 
 /// Solver for the "arrow" matrix `[[s, b^T], [b, B]]` of the slipping configuration: one dense
 /// hub row and column around the banded beam block `B`. Uses the Schur complement
@@ -28,9 +28,7 @@ impl ArrowSolver {
         block.solve_in_place(&mut y);
         let bty = dot(b, &y);
         let schur = s - bty;
-        if !schur.is_finite() || schur <= 0.0 {
-            return Err(FactorError::SchurNotPositive { value: schur });
-        }
+        positive_schur(schur)?;
         Ok(Self {
             block,
             y,
@@ -47,9 +45,7 @@ impl ArrowSolver {
         self.block.solve_in_place(&mut self.y);
         self.bty = dot(&self.b, &self.y);
         self.schur = s - self.bty;
-        if !self.schur.is_finite() || self.schur <= 0.0 {
-            return Err(FactorError::SchurNotPositive { value: self.schur });
-        }
+        positive_schur(self.schur)?;
         Ok(())
     }
 
@@ -62,9 +58,7 @@ impl ArrowSolver {
         x_b: &mut [f64],
     ) -> Result<f64, FactorError> {
         let schur = s - self.bty;
-        if !schur.is_finite() || schur <= 0.0 {
-            return Err(FactorError::SchurNotPositive { value: schur });
-        }
+        positive_schur(schur)?;
         Ok(self.solve_with_schur(schur, r_theta, x_b))
     }
 

@@ -76,6 +76,16 @@ impl fmt::Display for FactorError {
 
 impl std::error::Error for FactorError {}
 
+/// Checks that `schur`, the Schur complement of a hub row, is positive and finite (the
+/// eliminated system is then positive definite); else the error that says so.
+#[inline]
+pub fn positive_schur(schur: f64) -> Result<(), FactorError> {
+    if !schur.is_finite() || schur <= 0.0 {
+        return Err(FactorError::SchurNotPositive { value: schur });
+    }
+    Ok(())
+}
+
 /// Dot product.
 #[inline]
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {

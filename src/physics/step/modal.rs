@@ -23,9 +23,9 @@
 //! `modes`).
 
 use crate::physics::beam::BeamModel;
-use crate::physics::linalg::FactorError;
 use crate::physics::linalg::lanes::{Lanes, chunks, chunks_mut};
 use crate::physics::linalg::multiversion::multiversion;
+use crate::physics::linalg::{FactorError, positive_schur};
 use crate::physics::modes::{Hub, ModesError, modes};
 use crate::physics::step::newmark::{Newmark, StepSums};
 use faer::linalg::solvers::Solve;
@@ -346,9 +346,7 @@ impl ModalBasis {
             gh += self.g[i] * h[i];
         }
         let schur = m_jj + nm.gamma * dt * fv - gh;
-        if !schur.is_finite() || schur <= 0.0 {
-            return Err(FactorError::SchurNotPositive { value: schur });
-        }
+        positive_schur(schur)?;
         Ok(ModalStep {
             inv_s,
             h,

@@ -11,7 +11,7 @@ use crate::physics::beam::BeamModel;
 use crate::physics::linalg::lanes::Lanes;
 use crate::physics::linalg::multiversion::multiversion;
 use crate::physics::linalg::node::{M2, NodeLdl, P2, node_rows, pairs, pairs_mut};
-use crate::physics::linalg::{FactorError, SymBand};
+use crate::physics::linalg::{FactorError, SymBand, positive_schur};
 
 /// Newmark constants gamma and beta (1).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -136,9 +136,7 @@ impl StepMatrix {
             .collect();
         nodes.push(StepNode::default());
         let schur = model.m_jj + nm.gamma * dt * model.fv - hg;
-        if !schur.is_finite() || schur <= 0.0 {
-            return Err(FactorError::SchurNotPositive { value: schur });
-        }
+        positive_schur(schur)?;
         Ok(Self { nodes, schur })
     }
 }

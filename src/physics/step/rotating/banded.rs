@@ -9,7 +9,7 @@ use crate::physics::linalg::lanes::Lanes;
 use crate::physics::linalg::node::{
     M2, NodeLdl, NodeRow, P2, node_mul, node_rows, pairs, pairs_mut,
 };
-use crate::physics::linalg::{FactorError, SymBand, dot};
+use crate::physics::linalg::{FactorError, SymBand, dot, positive_schur};
 use crate::physics::step::newmark::Newmark;
 
 /// Step sizes that keep a factor (the internal step and a master's last partial step).
@@ -190,51 +190,15 @@ pub(crate) struct BandedBeam<'a> {
 }
 
 impl RotatingBeam for BandedBeam<'_> {
-    fn iterate(
-        &mut self,
-        dt: f64,
-        w0: f64,
-        c: f64,
-        alpha: f64,
-        row: impl Fn(f64) -> Option<(f64, f64)>,
-    ) -> Result<(f64, f64, f64), FactorError> {
-        self.sweep(dt, w0, c, alpha, row)
-    }
-
-    fn factor_c(&self) -> f64 {
-        self.data.factors[self.data.current].c
-    }
-
-    fn refactor(&mut self, c: f64) -> Result<bool, FactorError> {
-        let i = self.data.current;
-        self.data.refactor_at(self.model, i, c)?;
-        Ok(true)
-    }
-
-    fn finish(&mut self, dt: f64) -> (f64, f64) {
-        let d = &mut *self.data;
-        let m = self.model;
-        for i in 0..self.q.len() {
-            d.v_bar[i] = self.v[i] + 0.5 * dt * d.x[i];
-            self.q[i] += dt * d.v_bar[i];
-            self.v[i] += dt * d.x[i];
-            self.a[i] = 2.0 * d.x[i] - self.a[i];
-        }
-        node_mul(&d.c_rows, &d.v_bar, &mut d.t);
-        (dot(&d.v_bar, &d.t), dot(&m.m_jb, &d.x))
-    }
-}
-
-impl BandedBeam<'_> {
-    /// One iteration (see [`RotatingBeam::iterate`]) as two sweeps over the nodes: the plain
-    /// fixed point, with the hub row (s, r) applied through the factor's Schur complement.
+    /// Two sweeps over the nodes: the plain fixed point, with the hub row (s, r) applied
+    /// through the factor's Schur complement.
     ///
     /// Forward: q_bar, v_bar and u = A q_bar (one node ahead), P_qv = u^T v_bar, the
     /// right-hand side base + c_f A q_h + (c - c_f) u (minus M_JB^T alpha when prescribed),
     /// M_JB y of it for the hub, the size of its terms, and the forward substitution. Then
     /// the hub's alpha' and, backward, D^-1 and the back substitution, x' = S^-1 r - y alpha'
     /// and the change.
-    fn sweep(
+    fn iterate(
         &mut self,
         dt: f64,
         w0: f64,
@@ -290,9 +254,7 @@ impl BandedBeam<'_> {
             Some((s, r)) => {
                 // the hub row s alpha + M_JB x = r by its Schur complement s - M_JB y
                 let schur = s - f.m_jb_y;
-                if !schur.is_finite() || schur <= 0.0 {
-                    return Err(FactorError::SchurNotPositive { value: schur });
-                }
+                positive_schur(schur)?;
                 (r - yr.accumulated_sum()) / schur
             }
             None => alpha,
@@ -319,5 +281,27 @@ impl BandedBeam<'_> {
         let change = relative(dt * dx.accumulated_max(), scale);
         std::mem::swap(&mut d.x, &mut d.x_new);
         Ok((alpha_new, p_qv, change))
+    }
+    fn factor_c(&self) -> f64 {
+        self.data.factors[self.data.current].c
+    }
+
+    fn refactor(&mut self, c: f64) -> Result<bool, FactorError> {
+        let i = self.data.current;
+        self.data.refactor_at(self.model, i, c)?;
+        Ok(true)
+    }
+
+    fn finish(&mut self, dt: f64) -> (f64, f64) {
+        let d = &mut *self.data;
+        let m = self.model;
+        for i in 0..self.q.len() {
+            d.v_bar[i] = self.v[i] + 0.5 * dt * d.x[i];
+            self.q[i] += dt * d.v_bar[i];
+            self.v[i] += dt * d.x[i];
+            self.a[i] = 2.0 * d.x[i] - self.a[i];
+        }
+        node_mul(&d.c_rows, &d.v_bar, &mut d.t);
+        (dot(&d.v_bar, &d.t), dot(&m.m_jb, &d.x))
     }
 }

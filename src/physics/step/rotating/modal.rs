@@ -2,9 +2,9 @@
 //! diagonal and the hub's couplings enter a Newton step.
 
 use super::{HubStep, RotatingBeam, RotatingError, RotatingStep, relative, solve_step};
-use crate::physics::linalg::FactorError;
 use crate::physics::linalg::lanes::{Lanes, chunks, chunks_mut};
 use crate::physics::linalg::multiversion::multiversion;
+use crate::physics::linalg::{FactorError, positive_schur};
 use crate::physics::step::modal::{LANES, ModalBasis, ModalState, ModalStep};
 
 /// The modal representation's scratch (clamped modal coordinates, see
@@ -277,9 +277,7 @@ impl RotatingBeam for ModalBeam<'_> {
             Some((s, r)) => {
                 let rc = if rotation { rc.accumulated_sum() } else { gh };
                 let schur = s - rc;
-                if !schur.is_finite() || schur <= 0.0 {
-                    return Err(FactorError::SchurNotPositive { value: schur });
-                }
+                positive_schur(schur)?;
                 (r + mu.0[0] * ux.accumulated_sum() - rr.accumulated_sum()) / schur
             }
             None => alpha,

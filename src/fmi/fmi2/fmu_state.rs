@@ -10,10 +10,10 @@
 #![allow(non_snake_case)]
 
 use super::frame::fmi2_function;
-use super::logging::{Failure, Status, error, warning};
 use super::serialize;
-use super::snapshot::Snapshot;
 use crate::fmi::ffi::{States, out, slice, slice_mut};
+use crate::fmi::instance::Snapshot;
+use crate::fmi::logging::{Failure, Status, error, warning};
 use crate::fmi::model_description::guid;
 use fmi_sys::fmi2::*;
 use std::ffi::c_void;

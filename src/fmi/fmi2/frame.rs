@@ -2,7 +2,7 @@
 //! ([`super::functions`], [`super::fmu_state`]).
 //!
 //! Each entry point that takes an instance is declared once with [`fmi2_function!`]: its
-//! name, its arguments, the states in which it may be called ([`super::instance::mask`]) and
+//! name, its arguments, the states in which it may be called ([`super::state_machine::mask`]) and
 //! its body. The macro writes the `#[unsafe(no_mangle)] extern "C"` function, the frame
 //! ([`with_component`]: NULL and foreign-pointer check, state check, trace, `catch_unwind`,
 //! logging, the error state) and the compile-time check of the signature against fmi-sys's
@@ -18,10 +18,9 @@
 //! recognised by address among the states the instance handed out ([`States`]), never by
 //! reading memory behind them.
 
-use super::instance::Instance;
-use super::logging::{Failure, Status, raw};
-use super::snapshot::Snapshot;
 use crate::fmi::ffi::{Outcome, States, Tagged, guarded};
+use crate::fmi::instance::{Instance, Snapshot};
+use crate::fmi::logging::{Failure, Status};
 use crate::fmi::state_machine::check;
 use fmi_sys::fmi2::{fmi2Component, fmi2Status, fmi2Status_fmi2Error};
 
@@ -54,7 +53,7 @@ pub(super) unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component
 ///   returns fmi2Error.
 /// - A failure of the body logs one line "fmi2X: problem" with the returned status.
 /// - Every fmi2Error puts the instance into the error state (FMI 2.0 section 2.1.3; see
-///   [`super::instance::Mode`]); fmi2Discard and fmi2Warning leave the state alone.
+///   [`crate::fmi::instance::Mode`]); fmi2Discard and fmi2Warning leave the state alone.
 /// - A panic is caught: fmi2Error, the error state, and the simulator is rebuilt on the next
 ///   fmi2SetFMUstate.
 ///
@@ -82,13 +81,13 @@ pub(super) unsafe fn with_component(
         body(&mut *inst, states)
     });
     match outcome {
-        Outcome::Done(status) => raw(status),
+        Outcome::Done(status) => status.code(),
         Outcome::Failed(f) => {
             if f.status >= Status::Error {
                 inst.enter_error();
             }
             inst.log.failure(function, &f);
-            raw(f.status)
+            f.status.code()
         }
         Outcome::Panicked(text) => {
             inst.enter_error_after_panic();

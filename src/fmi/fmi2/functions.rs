@@ -10,9 +10,9 @@
 #![allow(non_snake_case)]
 
 use super::frame::{Component, INSTANCE_TAG, component, fmi2_function};
-use super::instance::Instance;
-use super::logging::{Logger, Status, discard, error};
 use crate::fmi::ffi::{States, Tagged, c_str, out, panic_text, slice, slice_mut};
+use crate::fmi::instance::Instance;
+use crate::fmi::logging::{Logger, Status, discard, error};
 use crate::fmi::model_description::guid;
 use crate::fmi::variables::VarType;
 use fmi_sys::fmi2::*;
@@ -480,8 +480,8 @@ pub unsafe extern "C" fn flexarm_inject_panic(
 mod tests {
     use super::*;
     use crate::fmi::fmi2::frame::with_component;
-    use crate::fmi::fmi2::instance::Mode;
     use crate::fmi::fmi2::state_machine::mask;
+    use crate::fmi::instance::Mode;
     use crate::fmi::variables::{VR_HUB_TORQUE, VR_OUTPUTS};
     use std::sync::Mutex;
 

@@ -5,24 +5,22 @@
 //!   logging) and the macro that declares each one once with its name, arguments and
 //!   allowed-state mask;
 //! - [`functions`] and [`fmu_state`]: the exported C functions;
-//! - [`instance`]: the instance, value access through the variable table and the step, in
-//!   safe Rust; [`state_machine`]: its states and masks; [`snapshot`]: it as plain data;
-//! - [`logging`]: the fmi2 logger callback and status values;
+//! - [`state_machine`]: the allowed-state mask of each function over the core's states;
 //! - [`serialize`]: the fmi2 magic bytes of the shared serialized-state format;
 //! - [`master`]: the master's side of the callbacks, for the Rust masters of the tests,
 //!   benchmarks and fuzz driver.
 //!
-//! What does not depend on the FMI version lives one level up in [`crate::fmi`]: the variable
-//! table and its value-reference index, statuses and log categories, the C-boundary helpers
-//! and the `catch_unwind` frame ([`crate::fmi::ffi`]), the serialized-state format. The layer
-//! holds no global state: everything lives in the instance behind the `fmi2Component` pointer.
+//! What does not depend on the FMI version lives one level up in [`crate::fmi`], shared with
+//! the sibling [`crate::fmi::fmi3`] (neither imports the other): the instance core
+//! ([`crate::fmi::instance`]: parameters, inputs, the simulator, value access, snapshots, its
+//! states), the logger, statuses and log categories ([`crate::fmi::logging`]), the variable
+//! table and its value-reference index, the C-boundary helpers and the `catch_unwind` frame
+//! ([`crate::fmi::ffi`]), the serialized-state format. The layer holds no global state:
+//! everything lives in the instance behind the `fmi2Component` pointer.
 
 pub mod fmu_state;
 pub mod frame;
 pub mod functions;
-pub mod instance;
-pub mod logging;
 pub mod master;
 pub mod serialize;
-pub mod snapshot;
 pub mod state_machine;

@@ -1,10 +1,10 @@
 //! The serialized FMI 2.0 FMU state: the shared format of [`crate::fmi::serialize`] with the
-//! fmi2 magic bytes, holding an instance [`Snapshot`] (parameter values, instance fields and
-//! the simulator's [`crate::State`]).
+//! fmi2 magic bytes, holding an instance-core [`Snapshot`] (parameter values, instance fields
+//! and the simulator's [`crate::State`]; its checks are the core's
+//! [`crate::fmi::serialize::Payload`] implementation).
 
-use super::instance::Snapshot;
-use crate::fmi::serialize::{Codec, Payload};
-use crate::physics::params::{PARAMS, Params};
+use crate::fmi::instance::Snapshot;
+use crate::fmi::serialize::Codec;
 
 /// The first eight bytes of every serialized fmi2 state.
 pub const MAGIC: [u8; 8] = *b"FLXARM\x00\x02";
@@ -15,21 +15,6 @@ pub const CODEC: Codec = Codec {
     magic: MAGIC,
     version: FORMAT_VERSION,
 };
-
-impl Payload for Snapshot {
-    /// Every parameter value within its own range (the combined conditions are checked when
-    /// a simulator is built from them), then the consistency of the snapshot (mode, beam DOF
-    /// counts, finite values).
-    fn validate(&self) -> Result<(), String> {
-        let mut fresh = Params::default();
-        for info in PARAMS {
-            fresh
-                .set(info.name, (info.get)(&self.params))
-                .map_err(|e| e.to_string())?;
-        }
-        self.check()
-    }
-}
 
 /// Encodes `snapshot` with the GUID `guid`.
 pub fn encode(snapshot: &Snapshot, guid: &str) -> Result<Vec<u8>, String> {

@@ -1,46 +1,7 @@
 //! The FMI 2.0 Co-Simulation state machine (FMI 2.0 section 4.2.4): the states and, per
 //! function, the states in which it may be called. The policy is in `docs/fmu.md`.
 
-use crate::fmi::state_machine::states;
-use serde::{Deserialize, Serialize};
-
-states! {
-    /// The states of the FMI 2.0 Co-Simulation state machine (FMI 2.0 section 4.2.4).
-    ///
-    /// `StepInProgress` and `StepCanceled` are never entered (fmi2DoStep is synchronous), nor is
-    /// `Fatal` (instances share nothing, so no failure can corrupt another instance); they are
-    /// listed so that the masks read like the standard's table.
-    ///
-    /// Every call that returns fmi2Error (an illegal call sequence, a NULL or invalid argument,
-    /// an invalid parameter combination at fmi2ExitInitializationMode, a failed step, an internal
-    /// panic) puts the instance into `Error`, as FMI 2.0 section 2.1.3 says: from there only the
-    /// getters, the FMU-state functions, fmi2SetDebugLogging, fmi2Reset and fmi2FreeInstance are
-    /// allowed, and fmi2SetFMUstate (of a state taken before the error) or fmi2Reset recovers.
-    /// Rejected values in fmi2SetXXX return fmi2Discard instead (the standard allows fmi2Discard
-    /// for fmi2SetXXX in Co-Simulation): nothing is applied and the instance stays usable.
-    #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-    pub enum Mode {
-        /// After fmi2Instantiate or fmi2Reset.
-        Instantiated,
-        /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
-        InitializationMode,
-        /// Ready for fmi2DoStep.
-        StepComplete,
-        /// An asynchronous step is running (never).
-        StepInProgress,
-        /// A step failed; outputs can be read, the simulation can be terminated.
-        StepFailed,
-        /// An asynchronous step was cancelled (never).
-        StepCanceled,
-        /// After fmi2Terminate.
-        Terminated,
-        /// A call returned fmi2Error: only getters, FMU-state functions, fmi2Reset and
-        /// fmi2FreeInstance are allowed until fmi2SetFMUstate or fmi2Reset.
-        Error,
-        /// Irreparable (never).
-        Fatal,
-    }
-}
+pub use crate::fmi::instance::Mode;
 
 /// The states in which each FMI function may be called (the table of FMI 2.0 section 4.2.4).
 pub mod mask {
@@ -87,4 +48,18 @@ pub mod mask {
     pub const CANCEL_STEP: u32 = IN_PROGRESS;
     /// fmi2GetStatus and its typed variants.
     pub const GET_STATUS: u32 = COMPLETE | IN_PROGRESS | FAILED | TERMINATED;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Mode, mask};
+
+    #[test]
+    fn masks_follow_the_standard() {
+        assert_ne!(mask::DO_STEP & Mode::StepComplete.bit(), 0);
+        assert_eq!(mask::DO_STEP & Mode::InitializationMode.bit(), 0);
+        assert_eq!(mask::GET & Mode::Instantiated.bit(), 0);
+        assert_ne!(mask::SET & Mode::Instantiated.bit(), 0);
+        assert_eq!(mask::CANCEL_STEP & mask::FREE_INSTANCE, 0);
+    }
 }

@@ -1,6 +1,6 @@
 //! One FMI 3.0 Co-Simulation instance: the FMI 3.0 state machine over the version-independent
-//! instance core ([`crate::fmi::fmi2::instance::Instance`], which holds parameters, inputs,
-//! the simulator, value access through the variable table and snapshots). Safe Rust only;
+//! instance core ([`crate::fmi::instance::Instance`], which holds parameters, inputs, the
+//! simulator, value access through the variable table and snapshots). Safe Rust only;
 //! the C entry points in [`super::functions`] check pointers and call these methods.
 //!
 //! The FMI 3.0 states map onto the core's: Instantiated and Configuration Mode are the
@@ -10,9 +10,8 @@
 //! event mode and early return.
 
 use super::variables::{Causality3, Source, Type, Var3, array_values, by_vr3};
-use crate::fmi::fmi2::instance::{Instance as Core, Mode as CoreMode, Snapshot as CoreSnapshot};
-use crate::fmi::fmi2::logging::Logger;
-use crate::fmi::logging::{Failure, Status, error};
+use crate::fmi::instance::{Instance as Core, Mode as CoreMode, Snapshot as CoreSnapshot};
+use crate::fmi::logging::{Failure, Logger, Status, error};
 use crate::fmi::serialize::Payload;
 use crate::fmi::state_machine::states;
 use crate::fmi::variables::{Causality, VarType};

@@ -63,8 +63,7 @@ pub use values::*;
 use super::instance::{Instance, Options, Snapshot, mask};
 use super::model_description::instantiation_token;
 use crate::fmi::ffi::{Outcome, States, Tagged, c_str, guarded, out, slice, slice_mut};
-use crate::fmi::fmi2::logging::Logger;
-use crate::fmi::logging::{Failure, Status, error};
+use crate::fmi::logging::{Failure, Logger, Status, error};
 use crate::fmi::serialize::Codec;
 use crate::fmi::state_machine::check;
 use fmi_sys::fmi3::*;
@@ -84,17 +83,6 @@ pub const CODEC: Codec = Codec {
 struct Component {
     instance: Instance,
     states: States<Snapshot>,
-}
-
-/// The fmi3Status of a [`Status`].
-fn raw(status: Status) -> fmi3Status {
-    match status {
-        Status::Ok => fmi3Status_fmi3OK,
-        Status::Warning => fmi3Status_fmi3Warning,
-        Status::Discard => fmi3Status_fmi3Discard,
-        Status::Error => fmi3Status_fmi3Error,
-        Status::Fatal => fmi3Status_fmi3Fatal,
-    }
 }
 
 /// The component behind `c`, if `c` is one of ours.
@@ -130,13 +118,13 @@ unsafe fn with_instance(
     });
     let inst = &mut comp.instance;
     match outcome {
-        Outcome::Done(status) => raw(status),
+        Outcome::Done(status) => status.code(),
         Outcome::Failed(f) => {
             if f.status >= Status::Error {
                 inst.enter_error();
             }
             inst.log().failure(function, &f);
-            raw(f.status)
+            f.status.code()
         }
         Outcome::Panicked(text) => {
             inst.enter_error_after_panic();

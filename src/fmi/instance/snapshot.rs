@@ -1,7 +1,8 @@
 //! Everything an instance is, as plain data: the content of an FMU state.
 
-use super::state_machine::Mode;
-use crate::physics::params::Params;
+use super::Mode;
+use crate::fmi::serialize::Payload;
+use crate::physics::params::{PARAMS, Params};
 use crate::physics::simulator::{Inputs, State};
 use serde::{Deserialize, Serialize};
 
@@ -107,5 +108,20 @@ impl Snapshot {
             return Err("an FMU state holds non-finite values".into());
         }
         Ok(())
+    }
+}
+
+impl Payload for Snapshot {
+    /// Every parameter value within its own range (the combined conditions are checked when
+    /// a simulator is built from them), then the consistency of the snapshot (mode, beam DOF
+    /// counts, finite values).
+    fn validate(&self) -> Result<(), String> {
+        let mut fresh = Params::default();
+        for info in PARAMS {
+            fresh
+                .set(info.name, (info.get)(&self.params))
+                .map_err(|e| e.to_string())?;
+        }
+        self.check()
     }
 }

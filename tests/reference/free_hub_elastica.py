@@ -61,10 +61,14 @@ rad/s^2 and is the most sensitive value; tip position normal to the rigid line a
 * all cases: see the report in the commit message (`--convergence` reruns every case
   with another discretisation and prints the largest changes of theta' and of the tip).
 
-The Exudyn cross-check (free_hub_exudyn.py, ANCF cable elements, axially flexible with
-EA = 6.5e10 * 103.23e-6 N) converges to values that differ from these by the axial
-flexibility the elastica leaves out (about 2e-3 rad/s at 12 ms for v0 = -12); see that
-file and free_hub_exudyn.json.
+Over all cases, 16 instead of 24 modes change theta' by at most 3.0e-5 rad/s and the tip
+by 3.7e-8 m (v0 = -20; 6.8e-6 and 6.9e-9 at v0 = -12, 6.3e-6 and 2.1e-9 for 2 N m), the
+full FE of 15 cubic elements by 7.6e-6 rad/s (v0 = -12) and 1.8e-5 (v0 = -20).
+
+The Exudyn cross-check (free_hub_exudyn.py, ANCF cable elements) agrees with these when
+its axial stiffness is large (100 EA); with the arm's EA = 6.5e10 * 103.23e-6 N the axial
+flexibility the elastica leaves out moves theta' by up to 2.3e-3 rad/s (v0 = -12, at the
+zero crossing near 12 ms); see that file and free_hub_exudyn_EAx100.json.
 
 Output: `python tests/reference/free_hub_elastica.py --write` writes
 free_hub_elastica.json: per case the initial state, the histories of theta, theta', the

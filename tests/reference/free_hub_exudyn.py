@@ -28,7 +28,22 @@ fail and Exudyn cut the step, which spoils the fixed-step convergence).
 Outputs: the hub's angle and speed, the tip node's position in the hub frame, the energy
 (1/2 J_H theta'^2 + the ANCF kinetic energy by 5-point Gauss + 1/2 M_t |v_tip|^2 + axial
 and bending energies with Exudyn's 5- and 3-point Gauss rules), the angular momentum.
-Convergence and the comparison with the elastica: see free_hub_elastica.py.
+
+Convergence (v0 = -12, hub speed at 12 ms, the most sensitive value; Exudyn 1.13.6):
+* step, 15 elements, EA: 1e-5, 5e-6, 2.5e-6, 1.25e-6, 6.25e-7 s: 0.2384589, 0.2385178,
+  0.2385333, 0.2385365, 0.2385372 rad/s (second order);
+* elements, step 1.25e-6 s, EA: 15, 30, 60: 0.2385365, 0.2356612, 0.2355406 rad/s
+  (reduced integration at 30: 0.2356639);
+* axial stiffness, 60 elements, step 1.25e-6 s: EA, 10 EA, 100 EA: 0.2355406, 0.2332927,
+  0.2332603 rad/s against the elastica's 0.2332280; at 4, 8, 9, 10 ms 100 EA gives
+  -1.288114, -2.470631, -2.260432, -1.749299 against -1.288094, -2.470625, -2.260471,
+  -1.749275. So the ANCF beam converges to the elastica as EA grows, and the arm's own
+  axial flexibility moves theta'(12 ms) by +2.3e-3 rad/s (at 9 and 10 ms by -5.2e-4 and
+  -3.5e-4; the tip at 12 ms by -6.5e-6 m of -7.34e-2). At 30 elements 10 EA and 100 EA
+  lock (0.2340358, 0.2364149): stiffer axially, the cable needs the finer mesh.
+The checked-in free_hub_exudyn_EAx100.json (60 elements, 100 EA, step 5e-6 s) differs from
+free_hub_elastica.json by at most 7e-5 of the largest theta', 2.4e-5 of the largest tip
+deflection (v0 = -20); test_free_hub_elastica.py checks it.
 """
 
 from __future__ import annotations
@@ -53,18 +68,21 @@ N_ELEMENTS, STEP, DT_OUT = 60, 5e-6, 5e-4
 VARIANTS = {"EA": (EA, 1e-5), "EAx100": (100 * EA, 1e-4)}
 
 
-def build(arm, q_b, v_b, n_elements, torque, axial_stiffness, reduced=0):
+def build(arm, q_b, v_b, n_elements, torque, axial_stiffness):
+    """The Exudyn system of the arm, started from the program's impact state (see above)."""
     import exudyn as exu
-    from exudyn.itemInterface import (NodeRigidBody2D, ObjectRigidBody2D, ObjectGround, MarkerBodyRigid,
-        ObjectJointRevolute2D, NodePoint2DSlope1, ObjectANCFCable2D, ObjectJointGeneric, ObjectMassPoint2D,
-        LoadTorqueVector, MarkerNodePosition)
-    SC = exu.SystemContainer()
-    mbs = SC.AddSystem()
+    from exudyn.itemInterface import (LoadTorqueVector, MarkerBodyRigid, NodePoint2DSlope1,
+                                      NodeRigidBody2D, ObjectANCFCable2D, ObjectGround,
+                                      ObjectJointGeneric, ObjectJointRevolute2D, ObjectMassPoint2D,
+                                      ObjectRigidBody2D)
+    sc = exu.SystemContainer()
+    mbs = sc.AddSystem()
     L = arm.length
     h = L / n_elements
-    oG = mbs.AddObject(ObjectGround())
-    nH = mbs.AddNode(NodeRigidBody2D(referenceCoordinates=[0, 0, 0]))
-    oH = mbs.AddObject(ObjectRigidBody2D(nodeNumber=nH, mass=1.0, inertia=arm.hub_inertia))
+    o_ground = mbs.AddObject(ObjectGround())
+    n_hub = mbs.AddNode(NodeRigidBody2D(referenceCoordinates=[0, 0, 0]))
+    # the hub's mass is irrelevant: the revolute joint holds its centre
+    o_hub = mbs.AddObject(ObjectRigidBody2D(nodeNumber=n_hub, mass=1.0, inertia=arm.hub_inertia))
     s = np.arange(n_elements + 1) * h
     rho, rho_t = fe.initial_curve(q_b, v_b, L, s)
     al = fe.hermite(q_b, L, s)[1]
@@ -77,25 +95,66 @@ def build(arm, q_b, v_b, n_elements, torque, axial_stiffness, reduced=0):
                                                    initialCoordinates=init, initialVelocities=vel)))
     els = [mbs.AddObject(ObjectANCFCable2D(nodeNumbers=[nodes[i], nodes[i + 1]], length=h,
                                             massPerLength=arm.rho_a, bendingStiffness=arm.ei,
-                                            axialStiffness=axial_stiffness,
-                                            useReducedOrderIntegration=reduced))
+                                            axialStiffness=axial_stiffness))
            for i in range(n_elements)]
     mbs.AddObject(ObjectMassPoint2D(nodeNumber=nodes[-1], mass=arm.tip_mass))
-    mH = mbs.AddMarker(MarkerBodyRigid(bodyNumber=oH, localPosition=[0, 0, 0]))
-    mG = mbs.AddMarker(MarkerBodyRigid(bodyNumber=oG, localPosition=[0, 0, 0]))
-    mC = mbs.AddMarker(MarkerBodyRigid(bodyNumber=els[0], localPosition=[0, 0, 0]))
-    mbs.AddObject(ObjectJointRevolute2D(markerNumbers=[mG, mH]))
-    mbs.AddObject(ObjectJointGeneric(markerNumbers=[mH, mC], constrainedAxes=[1, 1, 0, 0, 0, 1]))
+    m_hub = mbs.AddMarker(MarkerBodyRigid(bodyNumber=o_hub, localPosition=[0, 0, 0]))
+    m_ground = mbs.AddMarker(MarkerBodyRigid(bodyNumber=o_ground, localPosition=[0, 0, 0]))
+    m_root = mbs.AddMarker(MarkerBodyRigid(bodyNumber=els[0], localPosition=[0, 0, 0]))
+    mbs.AddObject(ObjectJointRevolute2D(markerNumbers=[m_ground, m_hub]))
+    mbs.AddObject(ObjectJointGeneric(markerNumbers=[m_hub, m_root], constrainedAxes=[1, 1, 0, 0, 0, 1]))
     if torque:
-        mbs.AddLoad(LoadTorqueVector(markerNumber=mH, loadVector=[0, 0, torque]))
+        mbs.AddLoad(LoadTorqueVector(markerNumber=m_hub, loadVector=[0, 0, torque]))
     mbs.Assemble()
-    return SC, mbs, nH, nodes
+    return mbs
 
 
-def run(arm, q_b, v_b, n_elements, step, t_end, dt_out, torque=0.0, axial_stiffness=6.5e10 * 103.23e-6,
-        newton_rtol=1e-8, newton_atol=1e-8, fname='/tmp/exu_sol.txt', modified=True, adaptive=True, verbose=0, num_ae=False, reduced=0):
+def _hermite(d, e, h, xi, der):
+    """Element e's cubic Hermite interpolation (or its first or second derivative in s) of
+    the nodal (position, slope) rows of d at xi in [0, 1]: shape (len(xi), 2)."""
+    p0, s0, p1, s1 = d[e, :2], d[e, 2:], d[e + 1, :2], d[e + 1, 2:]
+    if der == 0:
+        S = (1 - 3 * xi**2 + 2 * xi**3, h * (xi - 2 * xi**2 + xi**3), 3 * xi**2 - 2 * xi**3, h * (xi**3 - xi**2))
+    elif der == 1:
+        S = [v / h for v in (-6 * xi + 6 * xi**2, h * (1 - 4 * xi + 3 * xi**2), 6 * xi - 6 * xi**2,
+                             h * (3 * xi**2 - 2 * xi))]
+    else:
+        S = [v / h**2 for v in (-6 + 12 * xi, h * (-4 + 6 * xi), 6 - 12 * xi, h * (6 * xi - 2))]
+    return np.outer(S[0], p0) + np.outer(S[1], s0) + np.outer(S[2], p1) + np.outer(S[3], s1)
+
+
+def outputs(arm, n_elements, axial_stiffness, c, v):
+    """theta, theta', tip (normal, along) in the hub frame, energy, angular momentum and the
+    largest |axial strain| from the ODE2 coordinates c (with the reference added) and their
+    rates v (the hub node's x, y, phi first, then 4 per cable node)."""
+    h = arm.length / n_elements
+    th, thd = c[2], v[2]
+    r, rd = c[3:].reshape(-1, 4), v[3:].reshape(-1, 4)
+    kin = 0.5 * arm.hub_inertia * thd**2 + 0.5 * arm.tip_mass * (rd[-1, 0]**2 + rd[-1, 1]**2)
+    mom = arm.hub_inertia * thd + arm.tip_mass * (r[-1, 0] * rd[-1, 1] - r[-1, 1] * rd[-1, 0])
+    pot, strain = 0.0, 0.0
+    xg5, wg5 = np.polynomial.legendre.leggauss(5)
+    xg3, wg3 = np.polynomial.legendre.leggauss(3)
+    xi5, xi3 = 0.5 * (xg5 + 1), 0.5 * (xg3 + 1)
+    for e in range(n_elements):
+        p, pd, r1 = _hermite(r, e, h, xi5, 0), _hermite(rd, e, h, xi5, 0), _hermite(r, e, h, xi5, 1)
+        kin += 0.25 * arm.rho_a * h * wg5 @ (pd[:, 0]**2 + pd[:, 1]**2)
+        mom += 0.5 * arm.rho_a * h * wg5 @ (p[:, 0] * pd[:, 1] - p[:, 1] * pd[:, 0])
+        eps = np.hypot(r1[:, 0], r1[:, 1]) - 1.0
+        strain = max(strain, np.max(np.abs(eps)))
+        pot += 0.25 * axial_stiffness * h * wg5 @ eps**2
+        r1, r2 = _hermite(r, e, h, xi3, 1), _hermite(r, e, h, xi3, 2)
+        kap = (r1[:, 0] * r2[:, 1] - r1[:, 1] * r2[:, 0]) / (r1[:, 0]**2 + r1[:, 1]**2)
+        pot += 0.25 * arm.ei * h * wg3 @ kap**2
+    tip = r[-1, :2]
+    ct, st = math.cos(th), math.sin(th)
+    return th, thd, -st * tip[0] + ct * tip[1], ct * tip[0] + st * tip[1], kin + pot, mom, strain
+
+
+def run(arm, q_b, v_b, n_elements, step, t_end, dt_out, torque, axial_stiffness, newton_rtol, fname):
+    """Fixed-step Newmark run written every dt_out to fname; the outputs' histories."""
     import exudyn as exu
-    SC, mbs, nH, nodes = build(arm, q_b, v_b, n_elements, torque, axial_stiffness, reduced)
+    mbs = build(arm, q_b, v_b, n_elements, torque, axial_stiffness)
     sim = exu.SimulationSettings()
     ti = sim.timeIntegration
     ti.endTime = t_end
@@ -104,15 +163,11 @@ def run(arm, q_b, v_b, n_elements, step, t_end, dt_out, torque=0.0, axial_stiffn
     ti.generalizedAlpha.useNewmark = True
     ti.generalizedAlpha.spectralRadius = 1.0
     ti.newton.relativeTolerance = newton_rtol
-    ti.newton.absoluteTolerance = newton_atol
-    ti.newton.useModifiedNewton = modified
-    ti.adaptiveStep = adaptive
+    ti.newton.absoluteTolerance = 1e-8
+    ti.newton.useModifiedNewton = False
+    ti.adaptiveStep = False
     ti.automaticStepSize = False
-    ti.verboseMode = verbose
-    nd = ti.newton.numericalDifferentiation
-    nd.forAE = num_ae
-    nd.forODE2Connectors = num_ae
-    nd.jacobianConnectorDerivative = True
+    ti.verboseMode = 0
     sim.parallel.numberOfThreads = 1
     sf = sim.solutionSettings
     sf.writeSolutionToFile = True
@@ -124,57 +179,18 @@ def run(arm, q_b, v_b, n_elements, step, t_end, dt_out, torque=0.0, axial_stiffn
     sim.displayStatistics = False
     sim.displayComputationTime = False
     solver = exu.MainSolverImplicitSecondOrder()
-    solver.SolveSystem(mbs, sim)
-    data = np.loadtxt(fname, comments='#', delimiter=',')
+    if not solver.SolveSystem(mbs, sim):
+        raise RuntimeError("Exudyn: the time integration failed")
+    data = np.loadtxt(fname, comments="#", delimiter=",")
     n2 = mbs.systemData.ODE2Size()
-    t = data[:, 0]
-    qq, vv = data[:, 1:1 + n2], data[:, 1 + n2:1 + 2 * n2]
     h = arm.length / n_elements
     ref = np.concatenate([[0, 0, 0]] + [[j * h, 0, 1, 0] for j in range(n_elements + 1)])
-    out = {k: [] for k in ('t', 'theta', 'theta_d', 'tip_n', 'tip_a', 'energy', 'momentum', 'max_strain')}
-    xg5, wg5 = np.polynomial.legendre.leggauss(5)
-    xg3, wg3 = np.polynomial.legendre.leggauss(3)
-    for k in range(len(t)):
-        c = qq[k] + ref
-        v = vv[k]
-        th, thd = c[2], v[2]
-        r = c[3:].reshape(-1, 4)
-        rd = v[3:].reshape(-1, 4)
-        kin = 0.5 * arm.hub_inertia * thd**2 + 0.5 * arm.tip_mass * (rd[-1, 0]**2 + rd[-1, 1]**2)
-        mom = arm.hub_inertia * thd + arm.tip_mass * (r[-1, 0] * rd[-1, 1] - r[-1, 1] * rd[-1, 0])
-        pot = 0.0
-        emax = 0.0
-        for e in range(n_elements):
-            def interp(d, xi, der):
-                p0, s0, p1, s1 = d[e, :2], d[e, 2:], d[e + 1, :2], d[e + 1, 2:]
-                if der == 0:
-                    S = (1 - 3 * xi**2 + 2 * xi**3, h * (xi - 2 * xi**2 + xi**3), 3 * xi**2 - 2 * xi**3, h * (xi**3 - xi**2))
-                    f = 1.0
-                elif der == 1:
-                    S = (-6 * xi + 6 * xi**2, h * (1 - 4 * xi + 3 * xi**2), 6 * xi - 6 * xi**2, h * (3 * xi**2 - 2 * xi))
-                    f = 1 / h
-                else:
-                    S = (-6 + 12 * xi, h * (-4 + 6 * xi), 6 - 12 * xi, h * (6 * xi - 2))
-                    f = 1 / h**2
-                return f * (np.outer(S[0], p0) + np.outer(S[1], s0) + np.outer(S[2], p1) + np.outer(S[3], s1))
-            xi = 0.5 * (xg5 + 1)
-            p, pd = interp(r, xi, 0), interp(rd, xi, 0)
-            kin += 0.5 * arm.rho_a * h * 0.5 * wg5 @ (pd[:, 0]**2 + pd[:, 1]**2)
-            mom += arm.rho_a * h * 0.5 * wg5 @ (p[:, 0] * pd[:, 1] - p[:, 1] * pd[:, 0])
-            r1 = interp(r, xi, 1)
-            eps = np.hypot(r1[:, 0], r1[:, 1]) - 1.0
-            emax = max(emax, np.max(np.abs(eps)))
-            pot += 0.5 * axial_stiffness * h * 0.5 * wg5 @ eps**2
-            xi = 0.5 * (xg3 + 1)
-            r1, r2 = interp(r, xi, 1), interp(r, xi, 2)
-            kap = (r1[:, 0] * r2[:, 1] - r1[:, 1] * r2[:, 0]) / (r1[:, 0]**2 + r1[:, 1]**2)
-            pot += 0.5 * arm.ei * h * 0.5 * wg3 @ kap**2
-        tip = r[-1, :2]
-        cth, sth = math.cos(th), math.sin(th)
-        out['t'].append(t[k]); out['theta'].append(th); out['theta_d'].append(thd)
-        out['tip_n'].append(-sth * tip[0] + cth * tip[1]); out['tip_a'].append(cth * tip[0] + sth * tip[1])
-        out['energy'].append(kin + pot); out['momentum'].append(mom); out['max_strain'].append(emax)
-    return {k: np.array(v) for k, v in out.items()}, mbs
+    rows = np.array([outputs(arm, n_elements, axial_stiffness, data[k, 1:1 + n2] + ref,
+                             data[k, 1 + n2:1 + 2 * n2]) for k in range(len(data))])
+    keys = ("theta", "theta_d", "tip_n", "tip_a", "energy", "momentum", "max_strain")
+    out = {k: rows[:, i] for i, k in enumerate(keys)}
+    out["t"] = data[:, 0]
+    return out
 
 
 def reference_data(variant, n_elements=N_ELEMENTS, step=STEP, dt=DT_OUT):
@@ -185,9 +201,8 @@ def reference_data(variant, n_elements=N_ELEMENTS, step=STEP, dt=DT_OUT):
     for c in stored["cases"]:
         st = c["initial_state"]
         with tempfile.TemporaryDirectory() as tmp:
-            o, _ = run(arm, st["q_b"], st["v_b"], n_elements, step, c["t_end_s"], dt,
-                       torque=c["hub_torque_N_m"], axial_stiffness=axial, newton_rtol=tol,
-                       modified=False, adaptive=False, fname=str(Path(tmp) / "sol.txt"))
+            o = run(arm, st["q_b"], st["v_b"], n_elements, step, c["t_end_s"], dt,
+                    c["hub_torque_N_m"], axial, tol, str(Path(tmp) / "sol.txt"))
         series = {"t_s": o["t"], "theta_rad": o["theta"], "hub_speed_rad_s": o["theta_d"],
                   "tip_normal_m": o["tip_n"], "tip_along_m": o["tip_a"], "energy_J": o["energy"],
                   "angular_momentum_kg_m2_s": o["momentum"],

@@ -12,8 +12,10 @@ Tolerances:
   relative order eps^2 (the mirror image of a motion about the rigid line is a motion, so
   theta' and w are odd in the amplitude); the program's Newmark step of 1e-6 s adds
   (omega h)^2/12 < 1e-8 in phase; asserted 1e-6 of the largest value;
-* Exudyn: the ANCF beam is axially flexible; that changes theta' by up to the amounts
-  measured with EA x 10 (free_hub_exudyn.py's docstring), asserted with a factor 2.
+* Exudyn: the 60-element ANCF cable with 100 EA (free_hub_exudyn_EAx100.json) against the
+  elastica, EXUDYN_TOL below: not a derived bound but twice the largest differences seen,
+  which halving Exudyn's step leaves in place (the cable's mesh and residual axial
+  compliance; the elastica's own error is below 3e-5 rad/s).
 """
 
 import json
@@ -30,6 +32,10 @@ DATA = json.loads(fe.JSON_PATH.read_text())
 EXUDYN_PATH = fe.HERE / "free_hub_exudyn.json"
 FLEXARM = Path(os.environ.get("FLEXARM_BIN", fe.HERE.parents[1] / "target" / "release" / "flexarm"))
 CASES = {c["name"]: c for c in DATA["cases"]}
+# (a) vs the 60-element, 100 EA cable: twice the largest differences seen (theta' 7e-5,
+# theta 1.3e-4, tip 2.4e-5 and 2.3e-6 of the largest value, at v0 = -20); halving
+# Exudyn's step moves them by a fifth at most, the rest is its mesh and axial compliance
+EXUDYN_TOL = {"hub_speed_rad_s": 1.5e-4, "theta_rad": 3e-4, "tip_normal_m": 5e-5, "tip_along_m": 5e-6}
 
 
 def test_cases_and_columns():
@@ -129,3 +135,25 @@ def test_linear_limit_is_the_programs_linear_model(tmp_path):
     tip = rows[:, head.index("tip_deflection")]
     assert np.allclose(r["hub_speed_rad_s"] / eps, speed, rtol=0, atol=1e-6 * np.max(np.abs(speed)))
     assert np.allclose(r["tip_normal_m"] / eps, tip, rtol=0, atol=1e-6 * np.max(np.abs(tip)))
+
+
+def _exudyn(variant):
+    return {c["name"]: c for c in json.loads((fe.HERE / f"free_hub_exudyn_{variant}.json").read_text())["cases"]}
+
+
+def _on_exudyn_times(name, exu, col):
+    c = CASES[name]
+    te = np.array(exu[name]["series"]["t_s"])
+    idx = np.round(te / c["dt_s"]).astype(int)
+    assert np.allclose(np.array(c["series"]["t_s"])[idx], te, atol=1e-12)
+    return np.array(c["series"][col])[idx], np.array(exu[name]["series"][col])
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_exudyn_nearly_inextensible_agrees(name):
+    """ANCF with 100 EA against the elastica: the difference is Exudyn's own error (see
+    the module docstring), asserted as EXUDYN_TOL of each column's largest value."""
+    exu = _exudyn("EAx100")
+    for col, tol in EXUDYN_TOL.items():
+        a, b = _on_exudyn_times(name, exu, col)
+        assert np.max(np.abs(a - b)) <= tol * np.max(np.abs(a)), (col, np.max(np.abs(a - b)) / np.max(np.abs(a)))

@@ -9,6 +9,9 @@ use super::signals::Kind;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
+mod input;
+pub use input::{AssignError, Written};
+
 /// The allowed values of one parameter: always bounded on both sides, so that the FMU declares
 /// `min` and `max` for every parameter.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,8 +56,9 @@ impl Range {
     }
 }
 
-/// A bound as people write it: plain for moderate magnitudes, exponent form otherwise.
-fn bound(x: f64) -> String {
+/// A number as people write it: plain for moderate magnitudes, exponent form otherwise (the
+/// bounds of ranges, values in messages).
+pub fn bound(x: f64) -> String {
     if x != 0.0 && !(1e-3..1e6).contains(&x.abs()) {
         format!("{x:e}")
     } else {
@@ -363,74 +367,6 @@ impl Params {
         Ok(())
     }
 
-    /// Applies `name=value`, as given to `--set`: a number, or for a Boolean parameter also
-    /// `true` or `false` (1 and 0).
-    pub fn set_from_str(&mut self, assignment: &str) -> Result<(), String> {
-        let (name, value) = assignment
-            .split_once('=')
-            .ok_or_else(|| format!("--set expects name=value, got '{assignment}'"))?;
-        let (name, value) = (name.trim(), value.trim());
-        let boolean = Self::info(name).is_some_and(|i| i.kind == Kind::Boolean);
-        let v: f64 = match value {
-            "true" if boolean => 1.0,
-            "false" if boolean => 0.0,
-            _ => value.parse().map_err(|_| {
-                let expected = if boolean {
-                    "true, false, 1 or 0"
-                } else {
-                    "a number"
-                };
-                format!("--set {name}: '{value}' is not {expected}")
-            })?,
-        };
-        self.set(name, v).map_err(|e| e.to_string())
-    }
-
-    /// Loads parameters from a JSON object of `"name": number` pairs (`true`/`false` for the
-    /// Boolean parameters); missing keys keep their defaults. Anything else (an array, which serde would map by position, a nested object,
-    /// a number written as a string, an integer parameter given a fraction) is an error.
-    pub fn from_json(text: &str) -> Result<Self, ParamFileError> {
-        let syntax = |e: String| ParamFileError::Syntax(e);
-        let value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| syntax(e.to_string()))?;
-        let kind = |v: &serde_json::Value| match v {
-            serde_json::Value::Null => "null",
-            serde_json::Value::Bool(_) => "a boolean",
-            serde_json::Value::Number(_) => "a number",
-            serde_json::Value::String(_) => "a string",
-            serde_json::Value::Array(_) => "an array",
-            serde_json::Value::Object(_) => "an object",
-        };
-        let Some(object) = value.as_object() else {
-            return Err(syntax(format!(
-                "expected a JSON object {{\"name\": number, ...}}, got {}",
-                kind(&value)
-            )));
-        };
-        for (name, v) in object {
-            let boolean = Self::info(name).is_some_and(|i| i.kind == Kind::Boolean);
-            if boolean {
-                if !v.is_boolean() {
-                    return Err(syntax(format!(
-                        "{name} must be true or false, got {}",
-                        kind(v)
-                    )));
-                }
-                continue;
-            }
-            if !v.is_number() {
-                return Err(syntax(format!("{name} must be a number, got {}", kind(v))));
-            }
-            let integer = Self::info(name).is_some_and(|i| i.kind == Kind::Integer);
-            if integer && !(v.is_u64() || v.is_i64()) {
-                return Err(syntax(format!("{name} must be an integer, got {v}")));
-            }
-        }
-        let p: Params = serde_json::from_str(text).map_err(|e| syntax(e.to_string()))?;
-        p.validate().map_err(ParamFileError::Invalid)?;
-        Ok(p)
-    }
-
     /// Checks every parameter and the combined conditions (Newmark stability, impact_modes
     /// <= 2 N). Returns the first violation.
     pub fn validate(&self) -> Result<(), ParamError> {
@@ -559,46 +495,5 @@ mod tests {
         p = Params::default();
         p.impact_modes = 31;
         assert_eq!(p.validate().unwrap_err().name, "impact_modes");
-    }
-
-    #[test]
-    fn json_and_set() {
-        let p = Params::from_json(r#"{"L": 0.5, "elements": 8}"#).unwrap();
-        assert_eq!(p.L, 0.5);
-        assert_eq!(p.elements, 8);
-        assert!(Params::from_json(r#"{"Lx": 0.5}"#).is_err());
-        assert!(Params::from_json(r#"{"L": -0.5}"#).is_err());
-        for (text, says) in [
-            ("[1, 2]", "expected a JSON object"),
-            ("0.5", "expected a JSON object"),
-            (
-                r#"{"L": {"value": 0.5}}"#,
-                "L must be a number, got an object",
-            ),
-            (r#"{"L": "0.5"}"#, "L must be a number, got a string"),
-            (r#"{"L": null}"#, "L must be a number, got null"),
-            (r#"{"elements": 2.5}"#, "elements"),
-            (r#"{"L": 0.5, "L": 0.6}"#, "duplicate field"),
-        ] {
-            let e = Params::from_json(text).unwrap_err();
-            assert!(e.to_string().contains(says), "{text}: {e}");
-        }
-        let mut q = Params::default();
-        q.set_from_str("viscous_friction=0.008").unwrap();
-        assert_eq!(q.viscous_friction, 0.008);
-        assert!(q.set_from_str("viscous_friction").is_err());
-        q.set_from_str("rotational_effects=true").unwrap();
-        assert!(q.rotational_effects);
-        q.set_from_str("rotational_effects = false").unwrap();
-        assert!(!q.rotational_effects);
-        q.set_from_str("rotational_effects=1").unwrap();
-        assert!(q.rotational_effects);
-        let e = q.set_from_str("rotational_effects=yes").unwrap_err();
-        assert!(e.contains("not true, false, 1 or 0"), "{e}");
-        let e = q.set_from_str("viscous_friction=true").unwrap_err();
-        assert!(e.contains("not a number"), "{e}");
-        q.rotational_effects = false;
-        let back: Params = serde_json::from_str(&serde_json::to_string(&q).unwrap()).unwrap();
-        assert_eq!(back, q);
     }
 }

@@ -1,16 +1,17 @@
-//! The `flexarm` command line: JSON contents, CSV columns, errors, and sweep rows equal to
-//! `simulate` runs. FLEXARM_BIN runs the tests against another build (e.g. an older one, to
-//! see a test fail before its fix).
+//! The `flexarm` command line: JSON contents, CSV columns, and sweep rows equal to `simulate`
+//! runs; the helpers of the CLI tests (cli_input.rs: what it accepts and refuses; cli_output.rs:
+//! printing and plots). FLEXARM_BIN runs the tests against another build (e.g. an older one,
+//! to see a test fail before its fix).
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-fn bin() -> PathBuf {
+pub fn bin() -> PathBuf {
     std::env::var_os("FLEXARM_BIN")
         .map_or_else(|| env!("CARGO_BIN_EXE_flexarm").into(), PathBuf::from)
 }
 
-fn flexarm(args: &[&str]) -> Output {
+pub fn flexarm(args: &[&str]) -> Output {
     Command::new(bin())
         .args(args)
         .output()
@@ -18,14 +19,14 @@ fn flexarm(args: &[&str]) -> Output {
 }
 
 /// stderr of a run that must fail with exit code 2.
-fn fails(args: &[&str]) -> String {
+pub fn fails(args: &[&str]) -> String {
     let out = flexarm(args);
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
     assert_eq!(out.status.code(), Some(2), "{args:?} should fail: {err}");
     err
 }
 
-fn ok_stdout(args: &[&str]) -> String {
+pub fn ok_stdout(args: &[&str]) -> String {
     let out = flexarm(args);
     assert!(
         out.status.success(),
@@ -35,14 +36,14 @@ fn ok_stdout(args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
-fn tmp(name: &str) -> PathBuf {
+pub fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("flexarm-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir.join(name)
 }
 
 /// (header, rows) of a CSV file of numbers.
-fn read_csv(path: &PathBuf) -> (Vec<String>, Vec<Vec<f64>>) {
+pub fn read_csv(path: &PathBuf) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
     let header = lines.next().unwrap().split(',').map(String::from).collect();
@@ -165,7 +166,7 @@ fn campbell_rows_are_the_modes_at_speed() {
         ),
         (
             vec!["--max-speed", "1", "--count", "0"],
-            "--count must be between 1 and 30",
+            "--count must be >= 1",
         ),
     ] {
         let mut a = vec!["campbell", "--out", path];
@@ -196,46 +197,6 @@ fn impact_json_has_the_fields_and_signs_follow_v0() {
         assert_eq!(rate.signum(), v0.signum());
         assert!((rate.abs() - 1.25310).abs() < 5e-6);
     }
-}
-
-#[test]
-fn bad_input_is_an_error_on_stderr() {
-    for args in [
-        vec!["impact", "--set", "L=-1"],
-        vec!["impact", "--set", "elements=0"],
-        vec!["impact", "--set", "zeta1=nan"],
-        vec!["impact", "--set", "nonsense=1"],
-        vec!["impact", "--params", "/nonexistent/params.json"],
-        vec!["sweep", "--v0=-1:0", "--out", "/dev/null"],
-        vec!["sweep", "--v0=-2:-1:2", "--out", "/nonexistent/sweep.csv"],
-        vec!["simulate", "--out", "/nonexistent/run.csv"],
-    ] {
-        let out = flexarm(&args);
-        assert!(!out.status.success(), "{args:?} should fail");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains("error"), "{args:?}: {err}");
-    }
-    let err = String::from_utf8(flexarm(&["impact", "--set", "L=-1"]).stderr).unwrap();
-    assert!(
-        err.contains("L = -1") && err.contains("[0.01, 20]"),
-        "{err}"
-    );
-}
-
-#[test]
-fn params_file_and_set_override() {
-    let p = tmp("params.json");
-    std::fs::write(&p, r#"{"elements": 6, "viscous_friction": 0.008}"#).unwrap();
-    let v: serde_json::Value = serde_json::from_str(&ok_stdout(&[
-        "modes",
-        "--params",
-        p.to_str().unwrap(),
-        "--set",
-        "elements=8",
-        "--json",
-    ]))
-    .unwrap();
-    assert_eq!(v["elements"], 8);
 }
 
 /// A sweep row summarises the run `simulate` makes at that velocity: its end-of-run columns
@@ -386,85 +347,6 @@ fn simulate_ends_at_the_stop_time() {
     }
 }
 
-/// Only a JSON object of numbers is a parameter file.
-#[test]
-fn params_files_other_than_an_object_of_numbers_are_errors() {
-    for (text, says) in [
-        ("[1, 2]", "expected a JSON object"),
-        (r#"{"L": {"v": 1}}"#, "L must be a number, got an object"),
-        (r#"{"L": "0.5"}"#, "L must be a number, got a string"),
-        (r#"{"elements": 2.5}"#, "elements"),
-    ] {
-        let p = tmp("bad_params.json");
-        std::fs::write(&p, text).unwrap();
-        let err = fails(&["modes", "--params", p.to_str().unwrap()]);
-        assert!(err.contains(says), "{text}: {err}");
-    }
-}
-
-/// Every parameter has a physical range, declared as min/max in modelDescription.xml; the
-/// ranges admit a 5 cm steel stub with a 1 kg payload and a 10 m slewing beam.
-#[test]
-fn parameters_have_physical_ranges() {
-    for set in ["impact_velocity=-1e9", "L=1e7", "E=1", "internal_step=10"] {
-        let err = fails(&["impact", "--set", set]);
-        assert!(err.contains("allowed ["), "{set}: {err}");
-    }
-    let xml = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
-    ))
-    .unwrap();
-    let params: Vec<&str> = xml
-        .split("<ScalarVariable")
-        .filter(|v| v.contains("causality=\"parameter\""))
-        .collect();
-    assert_eq!(params.len(), flexarm::physics::params::PARAMS.len());
-    for v in params {
-        // a Boolean has its two values; every number has a range
-        assert!(
-            v.contains("<Boolean") || (v.contains(" min=\"") && v.contains(" max=\"")),
-            "{v}"
-        );
-    }
-    // a 5 cm steel stub (10 mm square section) with a 1 kg payload struck by a 10 g ball
-    let stub = [
-        "L=0.05",
-        "E=2.1e11",
-        "I=8.33e-10",
-        "A=1e-4",
-        "beam_mass=0.039",
-        "tip_mass=1",
-        "sphere_mass=0.01",
-        "delta2=1.38e-12",
-    ];
-    // a 10 m aluminium slewing beam (100 x 50 mm tube) with a 5 kg payload and a big hub
-    let boom = [
-        "L=10",
-        "E=7e10",
-        "I=1.5e-6",
-        "A=1e-3",
-        "beam_mass=27",
-        "tip_mass=5",
-        "hub_inertia=2",
-        "internal_step=1e-3",
-    ];
-    for case in [&stub[..], &boom[..]] {
-        let out = tmp("range_case.csv");
-        let mut args = vec![
-            "simulate",
-            "--stop-time",
-            "0.1",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        for s in case {
-            args.extend(["--set", s]);
-        }
-        ok_stdout(&args);
-    }
-}
-
 /// Rows reach the file while the run goes on (a killed run leaves its rows).
 #[test]
 fn simulate_streams_its_rows() {
@@ -477,6 +359,8 @@ fn simulate_streams_its_rows() {
             "1000",
             "--output-interval",
             "1e-4",
+            // 1e7 rows, beyond the limit without it
+            "--force",
         ])
         .args(["--out", out.to_str().unwrap()])
         .stderr(std::process::Stdio::null())
@@ -493,88 +377,6 @@ fn simulate_streams_its_rows() {
     child.kill().unwrap();
     child.wait().unwrap();
     assert!(rows > 100, "{rows} lines after up to 3 s");
-}
-
-/// --plot is checked before the run: nothing is written for an unsupported extension or a
-/// missing folder; .svg and .png both work. Negative numbers are values.
-#[test]
-fn plot_paths_are_checked_first_and_negative_values_parse() {
-    let out = tmp("noplot.csv");
-    let _ = std::fs::remove_file(&out);
-    let (jpg, bare) = (tmp("x.jpg"), tmp("x"));
-    for plot in [
-        jpg.to_str().unwrap(),
-        bare.to_str().unwrap(),
-        "/nonexistent/dir/x.png",
-    ] {
-        let err = fails(&["simulate", "--out", out.to_str().unwrap(), "--plot", plot]);
-        assert!(err.contains("--plot"), "{plot}: {err}");
-        assert!(!out.exists(), "{plot}: the CSV was written");
-    }
-    let err = fails(&[
-        "sweep",
-        "--v0=-2:-1:2",
-        "--out",
-        out.to_str().unwrap(),
-        "--plot",
-        tmp("s.gif").to_str().unwrap(),
-    ]);
-    assert!(
-        err.contains("unsupported image format") && !out.exists(),
-        "{err}"
-    );
-    for ext in ["svg", "png"] {
-        let plot = tmp(&format!("sim.{ext}"));
-        ok_stdout(&[
-            "simulate",
-            "--stop-time",
-            "0.01",
-            "--out",
-            out.to_str().unwrap(),
-            "--plot",
-            plot.to_str().unwrap(),
-        ]);
-        let bytes = std::fs::read(&plot).unwrap();
-        let head = String::from_utf8_lossy(&bytes[..8]).into_owned();
-        assert!(
-            head.contains(if ext == "svg" { "<svg" } else { "PNG" }),
-            "{head}"
-        );
-    }
-    for (args, says) in [
-        (
-            vec!["simulate", "--stop-time", "-1"],
-            "stop time must be positive",
-        ),
-        (
-            vec!["simulate", "--stop-time", "0"],
-            "stop time must be positive",
-        ),
-        (
-            vec!["simulate", "--output-interval", "-1e-3"],
-            "output interval must be positive",
-        ),
-        (
-            vec!["sweep", "--v0=-2:-1:2", "--stop-time", "-1"],
-            "stop time must be positive",
-        ),
-        (
-            vec!["sweep", "--v0=-2:-1:2", "--jobs", "-1"],
-            "--jobs must be >= 1",
-        ),
-        (
-            vec!["showcase", "--stop-time", "-1"],
-            "stop time must be positive",
-        ),
-        (vec!["modes", "--count", "-1"], "--count must be >= 1"),
-    ] {
-        let mut a = args.clone();
-        if a[0] != "modes" && a[0] != "showcase" {
-            a.extend(["--out", out.to_str().unwrap()]);
-        }
-        let err = fails(&a);
-        assert!(err.contains(says), "{args:?}: {err}");
-    }
 }
 
 /// A failing velocity is a row with its error; the other rows are written, the exit code is
@@ -673,7 +475,7 @@ fn sweep_columns_are_declared_once() {
     );
 }
 
-/// Showcase writes into out/showcase by default, its CSVs named by case.
+/// Showcase writes into out/showcase by default, its CSVs named by case and signed velocity.
 #[test]
 fn showcase_defaults_to_out_and_names_csvs_by_case() {
     let dir = tmp("showcase_cwd");
@@ -690,7 +492,8 @@ fn showcase_defaults_to_out_and_names_csvs_by_case() {
         String::from_utf8_lossy(&out.stderr)
     );
     for f in [
-        "v0_1.95.csv",
+        "v0_-1.95.csv",
+        "v0_-1.60.csv",
         "fig8_dynamic_coulomb_with_fd.csv",
         "fig8_dynamic_coulomb_without_fd.csv",
         "fig10_viscous_fv_0.008.csv",
@@ -699,34 +502,6 @@ fn showcase_defaults_to_out_and_names_csvs_by_case() {
         assert!(dir.join("out/showcase").join(f).is_file(), "{f}");
     }
     assert!(!dir.join("docs").exists());
-}
-
-/// modes --count: a count above the model's 2 N modes is cut with a note saying why; 0 is an
-/// error. impact --json labels the DOFs of q_b, v_b.
-#[test]
-fn modes_count_limits_and_impact_dofs_are_explained() {
-    let out = flexarm(&["modes", "--count", "1000", "--json"]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success() && err.contains("cut to 30"), "{err}");
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["omega_rad_s"].as_array().unwrap().len(), 30);
-    let err = fails(&["modes", "--count", "0"]);
-    assert!(err.contains("--count must be >= 1"), "{err}");
-    let v: serde_json::Value =
-        serde_json::from_str(&ok_stdout(&["impact", "--set", "elements=4", "--json"])).unwrap();
-    let dofs: Vec<&str> = v["beam_dofs"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|d| d.as_str().unwrap())
-        .collect();
-    assert_eq!(
-        dofs,
-        [
-            "w_1", "slope_1", "w_2", "slope_2", "w_3", "slope_3", "w_4", "slope_4"
-        ]
-    );
-    assert_eq!(v["q_b"].as_array().unwrap().len(), dofs.len());
 }
 
 #[test]
@@ -844,58 +619,4 @@ fn modes_json_shapes_are_nodal_deflections_with_the_tip_positive() {
             }
         }
     }
-}
-
-/// `simulate --spin-up OMEGA,T`: bad arguments and an invalid combination are refused
-/// before anything is written; a run drives the hub to OMEGA exactly, without friction, and
-/// reports the centrifugal root tension OMEGA^2 (q L^2 / 2 + Mt L).
-#[test]
-fn simulate_spin_up() {
-    let out = tmp("spin.csv");
-    let o = out.to_str().unwrap();
-    for (arg, why) in [
-        ("4", "expected OMEGA,T"),
-        ("4,x", "expected OMEGA,T"),
-        ("4,0", "T finite and > 0"),
-    ] {
-        let err = fails(&["simulate", "--spin-up", arg, "--out", o]);
-        assert!(err.contains(why), "--spin-up {arg}: {err}");
-    }
-    let err = fails(&[
-        "simulate",
-        "--spin-up",
-        "4,15",
-        "--set",
-        "rotational_effects=1",
-        "--set",
-        "shear_deformation=1",
-        "--out",
-        o,
-    ]);
-    assert!(err.contains("rotational_effects"), "{err}");
-    ok_stdout(&[
-        "simulate",
-        "--spin-up",
-        "2,0.5",
-        "--set",
-        "rotational_effects=1",
-        "--stop-time",
-        "1",
-        "--output-interval",
-        "0.01",
-        "--out",
-        o,
-    ]);
-    let (header, rows) = read_csv(&out);
-    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
-    let last = rows.last().unwrap();
-    assert!((last[col("hub_speed")] - 2.0).abs() <= 1e-12 * 2.0);
-    assert!(
-        rows.iter()
-            .all(|r| r[col("friction_torque")] == 0.0 && r[col("stuck")] == 0.0)
-    );
-    let p = flexarm::Params::default();
-    let s0 = p.beam_mass * p.L / 2.0 + p.tip_mass * p.L;
-    let tension = last[col("axial_tension_root")];
-    assert!((tension - 4.0 * s0).abs() <= 1e-12 * tension, "{tension}");
 }

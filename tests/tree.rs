@@ -1,10 +1,15 @@
-//! The tests of the repository as a user meets it, one binary: the command line (cli), the
-//! README and generated docs (readme), and the layering of the source tree (layering, which
-//! also checks that every file under tests/ is built). Each module is one file beside this
-//! one; `cargo test --release --test tree cli::` runs one of them.
+//! The tests of the repository as a user meets it, one binary: the command line (cli, its
+//! runs; cli_input, what it accepts and refuses; cli_output, printing and plots), the README
+//! and generated docs (readme), and the layering of the source tree (layering, which also
+//! checks that every file under tests/ is built). Each module is one file beside this one;
+//! `cargo test --release --test tree cli::` runs one of them.
 
 #[path = "cli.rs"]
 mod cli;
+#[path = "cli_input.rs"]
+mod cli_input;
+#[path = "cli_output.rs"]
+mod cli_output;
 #[path = "layering.rs"]
 mod layering;
 #[path = "readme.rs"]

@@ -1,6 +1,8 @@
 //! The clap definitions of the `flexarm` command line and the parameter options they share.
 
-use crate::physics::params::Params;
+use super::limits::ForceArg;
+use crate::physics::modes::{MAX_ROOT_STRAIN, max_hub_speed};
+use crate::physics::params::{Params, bound};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -20,11 +22,13 @@ pub struct Cli {
 /// `--params` and `--set`, shared by the commands that build a model.
 #[derive(Args, Clone, Debug, Default)]
 pub struct ParamArgs {
-    /// JSON object of parameters, {"name": number, ...} (missing keys keep their defaults).
+    /// JSON object of parameters, {"name": value, ...}, each value as --set takes it (a
+    /// number; a Boolean parameter also true or false); missing keys keep their defaults.
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
-    /// Override a parameter: --set name=value (repeatable; a Boolean parameter takes true,
-    /// false, 1 or 0), applied after --params.
+    /// Override a parameter: --set name=value (repeatable), applied after --params. A value is
+    /// a number in any notation (an integer parameter takes 20, 20.0 or 2e1, not 20.5); a
+    /// Boolean parameter takes true, false, 1 or 0.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     pub set: Vec<String>,
 }
@@ -33,16 +37,22 @@ impl ParamArgs {
     /// The defaults, then `--params`, then every `--set`, then `v0` as `impact_velocity`;
     /// validated.
     pub fn load(&self, v0: Option<f64>) -> Result<Params, String> {
-        let mut params = match &self.params {
-            Some(path) => {
-                let text = std::fs::read_to_string(path)
-                    .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-                Params::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?
-            }
-            None => Params::default(),
-        };
+        self.load_given(v0).map(|(params, _)| params)
+    }
+
+    /// [`ParamArgs::load`], and the names that `--params` and `--set` gave, in order.
+    pub fn load_given(&self, v0: Option<f64>) -> Result<(Params, Vec<String>), String> {
+        let mut params = Params::default();
+        let mut given = Vec::new();
+        if let Some(path) = &self.params {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            given = params
+                .apply_json(&text)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+        }
         for s in &self.set {
-            params.set_from_str(s)?;
+            given.push(params.set_from_str(s)?.to_string());
         }
         if let Some(v) = v0 {
             params
@@ -50,7 +60,7 @@ impl ParamArgs {
                 .map_err(|e| e.to_string())?;
         }
         params.validate().map_err(|e| e.to_string())?;
-        Ok(params)
+        Ok((params, given))
     }
 }
 
@@ -83,12 +93,16 @@ pub enum Cmd {
         /// Hub boundary condition.
         #[arg(long, value_enum, default_value = "clamped")]
         hub: HubArg,
-        /// Number of elastic modes, >= 1; at most 2 N (the beam's DOFs, N = `elements`).
+        /// Number of elastic modes, >= 1. The model has 2 N (N = `elements`): a larger count
+        /// is cut to 2 N with a note on stderr.
         #[arg(long, default_value_t = 4, allow_hyphen_values = true)]
         count: i64,
         /// Constant hub speed Omega (rad/s): the modes with centrifugal stiffening and spin
         /// softening (clamped: the hub driven at Omega; free: linearised about steady spin).
-        /// Euler-Bernoulli element only.
+        /// Euler-Bernoulli element only. |Omega| <= sqrt(0.01 E A / (q L^2 / 2 + Mt L)), 587
+        /// rad/s for Table I: there the centrifugal root tension stretches the beam by 1 %,
+        /// which the inextensible model ignores. A negative speed turns the other way: the
+        /// same modes (they depend on Omega^2).
         #[arg(long, allow_hyphen_values = true)]
         hub_speed: Option<f64>,
         #[command(flatten)]
@@ -101,13 +115,15 @@ pub enum Cmd {
     /// Campbell diagram: the first natural frequencies against a constant hub speed, with
     /// the 1x speed line (centrifugal stiffening and spin softening; Euler-Bernoulli element).
     Campbell {
-        /// Largest hub speed (rad/s), > 0; the speeds run from 0 to it.
+        /// Largest hub speed (rad/s), the speeds run from 0 to it: > 0 and at most the bound
+        /// of `modes --hub-speed`, sqrt(0.01 E A / (q L^2 / 2 + Mt L)) (587 rad/s for Table I).
         #[arg(long, allow_hyphen_values = true)]
         max_speed: f64,
-        /// Frequencies per speed, 1 to 2 N.
+        /// Frequencies per speed, >= 1. The model has 2 N (N = `elements`): a larger count is
+        /// cut to 2 N with a note on stderr, as in `modes`.
         #[arg(long, default_value_t = 4, allow_hyphen_values = true)]
         count: i64,
-        /// Number of speeds, ends included, >= 2.
+        /// Number of speeds, ends included, >= 2 (one CSV row each).
         #[arg(long, default_value_t = 41, allow_hyphen_values = true)]
         points: i64,
         /// Hub boundary condition (free: linearised about steady spin).
@@ -118,9 +134,13 @@ pub enum Cmd {
         /// CSV output file: hub_speed_rad_s, omega_1_rad_s, ..., omega_K_rad_s.
         #[arg(long)]
         out: PathBuf,
-        /// Plot of the frequencies and the 1x speed line (.png or .svg).
+        /// Plot of the frequencies and the 1x speed line (.png or .svg); when the highest
+        /// frequency is far above the speeds, a second panel shows the band of the speeds,
+        /// where the curves cross the 1x line.
         #[arg(long)]
         plot: Option<PathBuf>,
+        #[command(flatten)]
+        force: ForceArg,
     },
     /// The impact: contact time, restitution and the state it leaves.
     Impact {
@@ -130,7 +150,8 @@ pub enum Cmd {
         #[command(flatten)]
         p: ParamArgs,
         /// Print JSON; `q_b`, `v_b` are the beam DOFs in the order of `beam_dofs`
-        /// (w_k: deflection of node k at x = k L / N in m, slope_k: its slope in rad).
+        /// (w_k: deflection of node k at x = k L / N in m, slope_k: its slope in rad). With
+        /// v0 = 0 there is no impact: `impact` is false and the restitution fields are null.
         #[arg(long)]
         json: bool,
     },
@@ -155,15 +176,24 @@ pub enum Cmd {
         nodes: bool,
         /// Drive the hub with the spin-up of Kane, Ryan and Banerjee: theta'' = (OMEGA/T)
         /// (1 - cos(2 pi t/T)) for t < T, 0 after (OMEGA in rad/s, T in s). Sets
-        /// prescribed_hub_motion; the command is updated every internal step (its mean over
-        /// the step, so that theta' is exact at every step's end).
+        /// prescribed_hub_motion (an explicit prescribed_hub_motion=0 is an error); the
+        /// command is updated every internal step (its mean over the step, so that theta' is
+        /// exact at every step's end). T >= 10 internal steps, so that the steps resolve the
+        /// profile; |OMEGA| within the bound of `modes --hub-speed`.
         #[arg(long, value_name = "OMEGA,T", allow_hyphen_values = true)]
         spin_up: Option<String>,
+        #[command(flatten)]
+        force: ForceArg,
     },
     /// Sweep impact velocities in parallel; one CSV row per velocity.
     Sweep {
-        /// Velocities START:STOP:COUNT (m/s), ends included.
-        #[arg(long, allow_hyphen_values = true, required_unless_present = "columns")]
+        /// Velocities START:STOP:COUNT (m/s), ends included; COUNT = 1 needs START = STOP.
+        #[arg(
+            long,
+            value_name = "START:STOP:COUNT",
+            allow_hyphen_values = true,
+            required = true
+        )]
         v0: Option<String>,
         /// End time of each run (s), > 0.
         #[arg(long, default_value_t = 4.0, allow_hyphen_values = true)]
@@ -179,12 +209,15 @@ pub enum Cmd {
         #[command(flatten)]
         p: ParamArgs,
         /// CSV output file.
-        #[arg(long, required_unless_present = "columns")]
+        #[arg(long, required = true)]
         out: Option<PathBuf>,
         /// Plot of every column against v0 (.png or .svg).
         #[arg(long)]
         plot: Option<PathBuf>,
-        /// Print the column declarations as JSON (name, unit, how each is computed) and exit.
+        #[command(flatten)]
+        force: ForceArg,
+        /// Print the column declarations as JSON (name, unit, how each is computed) and exit;
+        /// alone, without --v0 and --out.
         #[arg(long, exclusive = true)]
         columns: bool,
     },
@@ -202,6 +235,8 @@ pub enum Cmd {
         csv: bool,
         #[command(flatten)]
         p: ParamArgs,
+        #[command(flatten)]
+        force: ForceArg,
     },
     /// Build the FMU: modelDescription.xml, binaries/<platform>/FlexibleArm.<so|dll|dylib>,
     /// documentation (scripts/build_fmu.sh packages linux64 and win64, FMI 2.0 and 3.0).
@@ -243,6 +278,45 @@ pub fn check_times(stop_time: f64, output_interval: f64) -> Result<(), String> {
     if !(output_interval.is_finite() && output_interval > 0.0) {
         return Err(format!(
             "the output interval must be positive and finite, got {output_interval}"
+        ));
+    }
+    Ok(())
+}
+
+/// Checks a hub speed `omega` (rad/s) given to `option` against the bound of the modes at
+/// speed, [`max_hub_speed`]; `positive`: also > 0.
+pub fn check_hub_speed(
+    option: &str,
+    omega: f64,
+    params: &Params,
+    positive: bool,
+) -> Result<(), String> {
+    if !omega.is_finite() || (positive && omega <= 0.0) {
+        let what = if positive {
+            "positive and finite"
+        } else {
+            "finite"
+        };
+        return Err(format!("{option} must be {what}, got {}", bound(omega)));
+    }
+    let max = max_hub_speed(params);
+    if omega.abs() > max {
+        // four significant digits, rounded down: the value shown is allowed
+        let scale = 10f64.powi(3 - max.log10().floor() as i32);
+        let shown = bound((max * scale).floor() / scale);
+        let allowed = if positive {
+            format!("0 < OMEGA <= {shown} rad/s")
+        } else {
+            format!("|OMEGA| <= {shown} rad/s")
+        };
+        return Err(format!(
+            "{option} {} is out of range: allowed {allowed}, the speed at which the centrifugal \
+             root tension stretches the beam by {} % (sqrt({MAX_ROOT_STRAIN} E A / (q L^2 / 2 + \
+             Mt L)) with E = {} Pa, A = {} m^2); the model's beam is inextensible",
+            bound(omega),
+            MAX_ROOT_STRAIN * 100.0,
+            bound(params.E),
+            bound(params.A)
         ));
     }
     Ok(())

@@ -1,7 +1,9 @@
 //! `flexarm campbell`: the first natural frequencies against a constant hub speed, with the
 //! 1x speed line (the Campbell diagram), from the modes at speed of the physics layer.
 
-use super::args::{HubArg, ParamArgs};
+use super::args::{HubArg, ParamArgs, check_hub_speed};
+use super::info::mode_count;
+use super::limits::Size;
 use super::plot::{self, Curve, Panel};
 use crate::physics::beam::{BeamModel, RotationalMatrices};
 use crate::physics::modes::{Hub, modes_at_speed};
@@ -10,9 +12,9 @@ use std::path::Path;
 
 /// What `flexarm campbell` computes and writes.
 pub struct CampbellArgs<'a> {
-    /// Largest hub speed (rad/s), > 0.
+    /// Largest hub speed (rad/s), > 0 and within [`crate::physics::modes::max_hub_speed`].
     pub max_speed: f64,
-    /// Frequencies per speed, >= 1.
+    /// Frequencies per speed, >= 1 (cut to 2 N with a note, as in `modes`).
     pub count: i64,
     /// Speeds from 0 to `max_speed`, ends included, >= 2.
     pub points: i64,
@@ -22,32 +24,25 @@ pub struct CampbellArgs<'a> {
     pub out: &'a Path,
     /// Optional plot (.png or .svg).
     pub plot: Option<&'a Path>,
+    /// Beyond [`super::limits::MAX_ROWS`] speeds.
+    pub force: bool,
 }
 
 /// The Campbell diagram: hub speeds (rad/s) and, per speed, the first `count` frequencies
 /// (rad/s).
 pub fn cmd_campbell(a: &CampbellArgs, p: &ParamArgs) -> Result<(), String> {
-    if !(a.max_speed.is_finite() && a.max_speed > 0.0) {
-        return Err(format!(
-            "--max-speed must be positive and finite, got {}",
-            a.max_speed
-        ));
-    }
     if a.points < 2 {
         return Err(format!("--points must be >= 2, got {}", a.points));
     }
     let params = p.load(None)?;
+    check_hub_speed("--max-speed", a.max_speed, &params, true)?;
+    Size {
+        rows: a.points as u64,
+        steps: 0,
+    }
+    .check(&format!("campbell --points {}", a.points), a.force)?;
     let model = BeamModel::new(&params);
-    let count = match usize::try_from(a.count) {
-        Ok(c) if (1..=model.nb()).contains(&c) => c,
-        _ => {
-            return Err(format!(
-                "--count must be between 1 and {} (2 N), got {}",
-                model.nb(),
-                a.count
-            ));
-        }
-    };
+    let count = mode_count(a.count, model.nb(), params.elements)?;
     if let Some(path) = a.plot {
         plot::check_path(path)?;
     }
@@ -73,35 +68,64 @@ pub fn cmd_campbell(a: &CampbellArgs, p: &ParamArgs) -> Result<(), String> {
     write_csv(a.out, &speeds, &omega)?;
     eprintln!("wrote {} speeds to {}", n, a.out.display());
     if let Some(path) = a.plot {
-        let labels: Vec<String> = (1..=count).map(|k| format!("mode {k}")).collect();
-        let mut curves: Vec<Curve> = omega
+        plot_campbell(path, a, &speeds, &omega)?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+/// The frequencies and the 1x speed line against the speed. When the highest frequency is
+/// above twice the band of the speeds (1.25 times the largest) and the lowest enters it, a
+/// second panel shows that band, where the curves cross the 1x line (the critical speeds):
+/// on one axis up to the highest frequency the crossings would be squeezed at the bottom.
+fn plot_campbell(
+    path: &Path,
+    a: &CampbellArgs,
+    speeds: &[f64],
+    omega: &[Vec<f64>],
+) -> Result<(), String> {
+    let labels: Vec<String> = (1..=omega.len()).map(|k| format!("mode {k}")).collect();
+    let curves = || -> Vec<Curve> {
+        let mut c: Vec<Curve> = omega
             .iter()
             .zip(&labels)
             .map(|(y, legend)| Curve {
                 legend,
-                x: &speeds,
+                x: speeds,
                 y,
             })
             .collect();
-        curves.push(Curve {
+        c.push(Curve {
             legend: "1x hub speed",
-            x: &speeds,
-            y: &speeds,
+            x: speeds,
+            y: speeds,
         });
-        let name = match a.hub {
-            HubArg::Clamped => "clamped",
-            HubArg::Free => "hub free, linearised about steady spin",
-        };
-        plot::stacked(
-            path,
-            &format!("flexarm campbell: first {count} frequencies, {name}"),
-            "hub speed (rad/s)",
-            &[Panel::lines("natural frequency (rad/s)", curves)],
-            &[],
-        )?;
-        eprintln!("wrote {}", path.display());
+        c
+    };
+    let band = 1.25 * a.max_speed;
+    let highest = omega.iter().flatten().fold(0.0f64, |m, &w| m.max(w));
+    let lowest = omega[0].iter().fold(f64::INFINITY, |m, &w| m.min(w));
+    let mut panels = vec![Panel::lines("natural frequency (rad/s)", curves())];
+    if highest > 2.0 * band && lowest < band {
+        panels.push(Panel {
+            y_range: Some((0.0, band)),
+            ..Panel::lines("natural frequency, zoomed (rad/s)", curves())
+        });
     }
-    Ok(())
+    let name = match a.hub {
+        HubArg::Clamped => "clamped",
+        HubArg::Free => "hub free, linearised about steady spin",
+    };
+    plot::stacked(
+        path,
+        &format!(
+            "flexarm campbell: first {} frequencies, {name}",
+            omega.len()
+        ),
+        "hub speed (rad/s)",
+        &panels,
+        &[],
+    )
 }
 
 /// One row per speed: `hub_speed_rad_s, omega_1_rad_s, ..., omega_K_rad_s`.

@@ -1,22 +1,39 @@
 //! `flexarm modes`, `impact`, `package`: the model's modes, the impact, the FMU.
 
-use super::args::{HubArg, ParamArgs};
+use super::args::{HubArg, ParamArgs, check_hub_speed};
 use crate::physics::beam::{BeamModel, RotationalMatrices, node_deflections};
 use crate::physics::modes::{Hub, modes, modes_at_speed};
 use crate::physics::simulator::Simulator;
 use std::path::Path;
 
 fn pretty(v: &serde_json::Value) -> Result<(), String> {
-    println!(
-        "{}",
-        serde_json::to_string_pretty(v).map_err(|e| e.to_string())?
-    );
-    Ok(())
+    let text = serde_json::to_string_pretty(v).map_err(|e| e.to_string())?;
+    super::print(&(text + "\n"))
 }
 
-/// `flexarm modes`: at most 2 N elastic modes exist (N = `elements`); a larger `count` is cut
-/// to that with a note on stderr, and `count` < 1 is an error. With `hub_speed`, the modes at
-/// that constant hub speed (rad/s).
+/// The number of modes to compute for `--count`: >= 1, and at most the `available` 2 N of a
+/// model of N = `elements` elements, a larger count cut to that with a note on stderr (the
+/// rule of `modes` and `campbell`).
+pub fn mode_count(count: i64, available: usize, elements: u32) -> Result<usize, String> {
+    if count < 1 {
+        return Err(format!("--count must be >= 1, got {count}"));
+    }
+    match usize::try_from(count) {
+        Ok(c) if c <= available => Ok(c),
+        _ => {
+            eprintln!(
+                "flexarm: note: --count {count} cut to {available}: the model has {available} \
+                 elastic modes, 2 per node of its N = {elements} elements (raise `--set \
+                 elements=...` for more)"
+            );
+            Ok(available)
+        }
+    }
+}
+
+/// `flexarm modes`: the first `count` elastic modes (see [`mode_count`]); with `hub_speed`,
+/// the modes at that constant hub speed (rad/s), within the bound of
+/// [`super::args::check_hub_speed`].
 pub fn cmd_modes(
     hub: HubArg,
     count: i64,
@@ -24,24 +41,12 @@ pub fn cmd_modes(
     p: &ParamArgs,
     json: bool,
 ) -> Result<(), String> {
-    if count < 1 {
-        return Err(format!("--count must be >= 1, got {count}"));
-    }
     let params = p.load(None)?;
+    if let Some(omega) = hub_speed {
+        check_hub_speed("--hub-speed", omega, &params, false)?;
+    }
     let model = BeamModel::new(&params);
-    let available = model.nb();
-    let count = match usize::try_from(count) {
-        Ok(c) if c <= available => c,
-        _ => {
-            eprintln!(
-                "flexarm: note: --count {count} cut to {available}: the model has {available} \
-                 elastic modes, 2 per node of its N = {} elements (raise `--set elements=...` \
-                 for more)",
-                params.elements
-            );
-            available
-        }
-    };
+    let count = mode_count(count, model.nb(), params.elements)?;
     // `beam0`: index of the first beam DOF in a mode shape (after theta when the hub is free).
     let (hub, name, beam0) = match hub {
         HubArg::Clamped => (Hub::Clamped, "clamped", 0),
@@ -50,9 +55,6 @@ pub fn cmd_modes(
     let md = match hub_speed {
         None => modes(&model, hub, count)?,
         Some(omega) => {
-            if !omega.is_finite() {
-                return Err(format!("--hub-speed must be finite, got {omega}"));
-            }
             let rotational = RotationalMatrices::new(&params, &model).ok_or(
                 "--hub-speed: the rotational terms are derived for the Euler-Bernoulli element \
                  only (shear_deformation is on)",
@@ -65,6 +67,7 @@ pub fn cmd_modes(
         let mut v = serde_json::json!({
             "hub": name,
             "elements": params.elements,
+            "element": model.element.name(),
             "omega_rad_s": md.omega,
             "frequency_hz": md.omega.iter().map(hz).collect::<Vec<_>>(),
             "shapes": md
@@ -81,17 +84,17 @@ pub fn cmd_modes(
     let speed = hub_speed
         .map(|w| format!(", hub speed {w} rad/s"))
         .unwrap_or_default();
-    println!(
-        "{} elastic modes, hub {name}{speed}, N = {} {} elements",
+    let mut text = format!(
+        "{} elastic modes, hub {name}{speed}, N = {} {} elements\n",
         md.omega.len(),
         params.elements,
         model.element.name()
     );
-    println!("{:>4} {:>16} {:>14}", "n", "omega (rad/s)", "f (Hz)");
+    text += &format!("{:>4} {:>16} {:>14}\n", "n", "omega (rad/s)", "f (Hz)");
     for (i, w) in md.omega.iter().enumerate() {
-        println!("{:>4} {:>16.6} {:>14.6}", i + 1, w, hz(w));
+        text += &format!("{:>4} {:>16.6} {:>14.6}\n", i + 1, w, hz(w));
     }
-    Ok(())
+    super::print(&text)
 }
 
 /// The beam DOFs in the order of `q_b`, `v_b`: deflection w_k (m) and slope slope_k (rad) of
@@ -102,13 +105,15 @@ pub fn beam_dofs(elements: u32) -> Vec<String> {
         .collect()
 }
 
-/// `flexarm impact`.
+/// `flexarm impact`. With v0 = 0 there is no impact: the text says so, the JSON has
+/// `"impact": false` and null restitution fields (a restitution needs an impact).
 pub fn cmd_impact(v0: Option<f64>, p: &ParamArgs, json: bool) -> Result<(), String> {
     let params = p.load(v0)?;
     let sim = Simulator::new(params).map_err(|e| e.to_string())?;
     let im = sim.impact();
+    let struck = im.v0 != 0.0;
     if json {
-        return pretty(&serde_json::json!({
+        let mut v = serde_json::json!({
             "v0_m_s": im.v0,
             "impact_modes": im.modal.len(),
             "contact_time_s": im.contact_time,
@@ -126,31 +131,45 @@ pub fn cmd_impact(v0: Option<f64>, p: &ParamArgs, json: bool) -> Result<(), Stri
             "q_b": im.q_b,
             "v_b": im.v_b,
             "beam_dofs": beam_dofs(sim.params().elements),
-        }));
+        });
+        if !struck {
+            v["impact"] = false.into();
+            for key in ["restitution", "restitution_energy_balance"] {
+                v[key] = serde_json::Value::Null;
+            }
+        }
+        return pretty(&v);
     }
-    println!(
-        "impact of the sphere at v0 = {} m/s, {} modes",
+    if !struck {
+        return super::print(
+            "no impact: v0 = 0 m/s, the sphere does not strike the tip (no contact, no \
+             restitution; the beam starts at rest)\n",
+        );
+    }
+    let text = format!(
+        "impact of the sphere at v0 = {} m/s, {} modes
+  Hertz contact time T_MH     {:.6e} s
+  pulse duration T            {:.6e} s
+  restitution e               {:.6} (energy balance {:.6})
+  impulse P                   {:.6e} N s
+  tip deflection w(L)         {:.6e} m
+  tip deflection rate         {:.6e} m/s
+  modal energy                {:.6e} J
+  energy lost by the sphere   {:.6e} J
+",
         im.v0,
-        im.modal.len()
-    );
-    println!("  Hertz contact time T_MH     {:.6e} s", im.contact_time);
-    println!("  pulse duration T            {:.6e} s", im.pulse_duration);
-    println!(
-        "  restitution e               {:.6} (energy balance {:.6})",
-        im.restitution, im.restitution_energy_balance
-    );
-    println!("  impulse P                   {:.6e} N s", im.impulse);
-    println!("  tip deflection w(L)         {:.6e} m", im.tip_deflection);
-    println!(
-        "  tip deflection rate         {:.6e} m/s",
-        im.tip_deflection_rate
-    );
-    println!("  modal energy                {:.6e} J", im.modal_energy);
-    println!(
-        "  energy lost by the sphere   {:.6e} J",
+        im.modal.len(),
+        im.contact_time,
+        im.pulse_duration,
+        im.restitution,
+        im.restitution_energy_balance,
+        im.impulse,
+        im.tip_deflection,
+        im.tip_deflection_rate,
+        im.modal_energy,
         im.sphere_energy_loss
     );
-    Ok(())
+    super::print(&text)
 }
 
 /// `flexarm package`.

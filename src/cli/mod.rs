@@ -4,6 +4,7 @@
 pub mod args;
 pub mod campbell;
 pub mod info;
+pub mod limits;
 pub mod plot;
 pub mod showcase;
 pub mod simulate;
@@ -11,7 +12,19 @@ pub mod sweep;
 
 use args::{Cli, Cmd};
 use clap::Parser;
+use std::io::Write;
 use std::process::ExitCode;
+
+/// Writes `text` to stdout. A closed stdout, a pipe whose reader has gone (`flexarm modes |
+/// head -1`), ends the process quietly with exit code 0: the reader has what it wanted.
+/// Other write errors are errors.
+pub fn print(text: &str) -> Result<(), String> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        r => r.map_err(|e| format!("stdout: {e}")),
+    }
+}
 
 /// Parses the command line, runs the command; errors go to stderr with exit code 2.
 pub fn main() -> ExitCode {
@@ -32,6 +45,7 @@ pub fn main() -> ExitCode {
             p,
             out,
             plot,
+            force,
         } => campbell::cmd_campbell(
             &campbell::CampbellArgs {
                 max_speed: *max_speed,
@@ -40,6 +54,7 @@ pub fn main() -> ExitCode {
                 hub: *hub,
                 out,
                 plot: plot.as_deref(),
+                force: force.force,
             },
             p,
         ),
@@ -52,19 +67,20 @@ pub fn main() -> ExitCode {
             plot,
             nodes,
             spin_up,
+            force,
         } => simulate::cmd_simulate(
-            *v0,
-            *time,
+            &simulate::SimulateArgs {
+                v0: *v0,
+                time: *time,
+                out,
+                plot: plot.as_deref(),
+                nodes: *nodes,
+                spin_up: spin_up.as_deref(),
+                force: force.force,
+            },
             p,
-            out,
-            plot.as_deref(),
-            *nodes,
-            spin_up.as_deref(),
         ),
-        Cmd::Sweep { columns: true, .. } => {
-            println!("{:#}", sweep::columns_json());
-            Ok(())
-        }
+        Cmd::Sweep { columns: true, .. } => print(&format!("{:#}\n", sweep::columns_json())),
         Cmd::Sweep {
             v0,
             stop_time,
@@ -73,6 +89,7 @@ pub fn main() -> ExitCode {
             p,
             out,
             plot,
+            force,
             columns: false,
         } => sweep::cmd_sweep(
             &sweep::SweepArgs {
@@ -82,6 +99,7 @@ pub fn main() -> ExitCode {
                 jobs: *jobs,
                 out: out.as_deref().expect("clap requires --out"),
                 plot: plot.as_deref(),
+                force: force.force,
             },
             p,
         ),
@@ -90,7 +108,8 @@ pub fn main() -> ExitCode {
             stop_time,
             p,
             csv,
-        } => showcase::cmd_showcase(out_dir, *stop_time, *csv, p),
+            force,
+        } => showcase::cmd_showcase(out_dir, *stop_time, *csv, force.force, p),
         Cmd::Package {
             out,
             binary,
@@ -98,10 +117,7 @@ pub fn main() -> ExitCode {
             fmi,
         } => info::cmd_package(out, binary, so.as_deref(), *fmi),
         Cmd::ModelDescription { out } => crate::fmi::model_description::write(out),
-        Cmd::Tables => {
-            print!("{}", tables());
-            Ok(())
-        }
+        Cmd::Tables => print(&tables()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,8 +1,8 @@
 //! `flexarm showcase`: the paper's cases as figures (and CSV files) in a folder.
 
 use super::args::{ParamArgs, TimeArgs, check_times};
+use super::limits::Size;
 use super::simulate::{CsvRows, Trace, plot_runs, run};
-use crate::physics::step::newmark::split_interval;
 use std::path::Path;
 
 /// One curve of a figure: legend, CSV name suffix, parameter overrides.
@@ -13,15 +13,15 @@ type Figure = (&'static str, &'static str, &'static [Curve]);
 
 const V195: (&str, f64) = ("impact_velocity", -1.95);
 
-/// The paper's cases.
+/// The paper's cases. A stem names the signed velocity, as the title does.
 const FIGURES: &[Figure] = &[
     (
-        "v0_1.95",
+        "v0_-1.95",
         "impact at v0 = -1.95 m/s (Table I)",
         &[("v0 = -1.95 m/s", "", &[V195])],
     ),
     (
-        "v0_1.60",
+        "v0_-1.60",
         "impact at v0 = -1.60 m/s (Table I)",
         &[("v0 = -1.60 m/s", "", &[("impact_velocity", -1.60)])],
     ),
@@ -61,6 +61,7 @@ pub fn cmd_showcase(
     out_dir: &Path,
     stop_time: f64,
     csv: bool,
+    force: bool,
     p: &ParamArgs,
 ) -> Result<(), String> {
     let time = TimeArgs {
@@ -69,8 +70,22 @@ pub fn cmd_showcase(
     };
     check_times(time.stop_time, time.output_interval)?;
     let base = p.load(None)?;
+    let one = Size::run(time.stop_time, time.output_interval, base.internal_step);
+    let runs: usize = FIGURES.iter().map(|f| f.2.len()).sum();
+    let all = one.times(runs as u64);
+    Size {
+        rows: if csv { all.rows } else { 0 },
+        ..all
+    }
+    .check(
+        &format!(
+            "showcase --stop-time {} ({runs} runs at 1e-3 s)",
+            crate::physics::params::bound(time.stop_time)
+        ),
+        force,
+    )?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let rows = split_interval(time.stop_time, time.output_interval).0 + 1;
+    let rows = one.rows;
     for (stem, title, curves) in FIGURES {
         let mut runs = Vec::new();
         for (legend, case, sets) in curves.iter() {
@@ -100,7 +115,8 @@ pub fn cmd_showcase(
             runs.push((*legend, trace.finish()));
         }
         let refs: Vec<(&str, &Trace)> = runs.iter().map(|(l, t)| (*l, t)).collect();
-        plot_runs(&out_dir.join(format!("{stem}.png")), title, &refs, &[])?;
+        let path = out_dir.join(format!("{stem}.png"));
+        plot_runs(&path, title, "time after impact (s)", &refs, &[])?;
     }
     Ok(())
 }

@@ -1,11 +1,12 @@
 //! `flexarm simulate`: the sampling loop shared with sweeps and the showcase, the streamed CSV
 //! writer, and the time plots.
 
-use super::args::{ParamArgs, TimeArgs, check_times};
+use super::args::{ParamArgs, TimeArgs, check_hub_speed, check_times};
+use super::limits::Size;
 use super::plot::{self, Curve, Panel};
 use crate::fmi::variables::{self, Access, VarType, Variable};
 use crate::physics::beam::{node_deflections, node_rotations};
-use crate::physics::params::Params;
+use crate::physics::params::{Params, bound};
 use crate::physics::simulator::{Inputs, Outputs, SimError, Simulator};
 use crate::physics::spin_up::SpinUp;
 use crate::physics::step::newmark::split_interval;
@@ -292,30 +293,59 @@ impl Trace {
     }
 }
 
+/// Options of `flexarm simulate` (besides the parameters).
+pub struct SimulateArgs<'a> {
+    /// Sphere velocity (m/s), overriding `impact_velocity`.
+    pub v0: Option<f64>,
+    /// Stop time and output interval.
+    pub time: TimeArgs,
+    /// CSV file.
+    pub out: &'a Path,
+    /// Optional plot (.png or .svg).
+    pub plot: Option<&'a Path>,
+    /// Append the beam nodes' deflections and rotations.
+    pub nodes: bool,
+    /// `OMEGA,T` of a spin-up.
+    pub spin_up: Option<&'a str>,
+    /// Beyond the limits of [`super::limits`].
+    pub force: bool,
+}
+
+/// Internal steps a spin-up ramp must span at least. The command is the profile's mean over
+/// each step, which keeps theta' exact at every step's end; theta after the ramp is off by an
+/// amount that falls as (h / T)^3 times OMEGA h, and by up to OMEGA h / 2 when the whole ramp
+/// lies within one step. From 10 steps on it is far below OMEGA h, and the raised cosine of
+/// period T has at least 10 steps per period.
+pub const MIN_SPIN_UP_STEPS: f64 = 10.0;
+
 /// `flexarm simulate`.
-pub fn cmd_simulate(
-    v0: Option<f64>,
-    time: TimeArgs,
-    p: &ParamArgs,
-    out: &Path,
-    plot_path: Option<&Path>,
-    nodes: bool,
-    spin_up: Option<&str>,
-) -> Result<(), String> {
+pub fn cmd_simulate(a: &SimulateArgs, p: &ParamArgs) -> Result<(), String> {
+    let time = a.time;
     check_times(time.stop_time, time.output_interval)?;
-    if let Some(path) = plot_path {
+    if let Some(path) = a.plot {
         plot::check_path(path)?;
     }
-    let spin_up = spin_up.map(parse_spin_up).transpose()?;
-    let mut params = p.load(v0)?;
-    if spin_up.is_some() {
+    let spin_up = a.spin_up.map(parse_spin_up).transpose()?;
+    let (mut params, given) = p.load_given(a.v0)?;
+    if let Some(s) = &spin_up {
+        check_spin_up(a.spin_up.unwrap_or_default(), s, &params, &given)?;
         params.prescribed_hub_motion = true;
         params.validate().map_err(|e| format!("--spin-up: {e}"))?;
     }
+    let size = Size::run(time.stop_time, time.output_interval, params.internal_step);
+    size.check(
+        &format!(
+            "simulate --stop-time {} --output-interval {} (internal_step {} s)",
+            bound(time.stop_time),
+            bound(time.output_interval),
+            bound(params.internal_step)
+        ),
+        a.force,
+    )?;
     let v = params.impact_velocity;
-    let rows = split_interval(time.stop_time, time.output_interval).0 + 1;
-    let mut trace = plot_path.map(|_| Trace::new(rows));
-    let n_nodes = if nodes { params.elements as usize } else { 0 };
+    let mut trace = a.plot.map(|_| Trace::new(size.rows));
+    let n_nodes = if a.nodes { params.elements as usize } else { 0 };
+    let out = a.out;
     let mut csv = CsvRows::with_nodes(out, n_nodes)?;
     let mut sim = Simulator::new(params).map_err(|e| e.to_string())?;
     let result = sampled_sim(
@@ -327,7 +357,7 @@ pub fn cmd_simulate(
             if let Some(tr) = trace.as_mut() {
                 tr.push(t, &o);
             }
-            if nodes {
+            if a.nodes {
                 csv.row_nodes(t, &o, &sim.state().q)
             } else {
                 csv.row(t, &o)
@@ -339,16 +369,26 @@ pub fn cmd_simulate(
     let written = csv.finish()?;
     result.map_err(|e| format!("{e} ({written} rows written to {})", out.display()))?;
     eprintln!("wrote {written} rows to {}", out.display());
-    if let (Some(path), Some(tr)) = (plot_path, trace) {
+    if let (Some(path), Some(tr)) = (a.plot, trace) {
         let tr = tr.finish();
+        let impact = if v == 0.0 {
+            "no impact".to_string()
+        } else {
+            format!("impact at v0 = {v} m/s")
+        };
         let title = match spin_up {
             Some(s) => format!(
-                "flexarm: spin-up to {} rad/s in {} s, impact at v0 = {v} m/s",
+                "flexarm: spin-up to {} rad/s in {} s, {impact}",
                 s.omega, s.ramp
             ),
-            None => format!("flexarm: impact at v0 = {v} m/s"),
+            None => format!("flexarm: {impact}"),
         };
-        plot_runs(path, &title, &[("", &tr)], &tr.stuck)?;
+        let xlabel = if v == 0.0 {
+            "time (s)"
+        } else {
+            "time after impact (s)"
+        };
+        plot_runs(path, &title, xlabel, &[("", &tr)], &tr.stuck)?;
     }
     Ok(())
 }
@@ -360,6 +400,30 @@ fn parse_spin_up(s: &str) -> Result<SpinUp, String> {
     let w: f64 = w.trim().parse().map_err(|_| bad())?;
     let t: f64 = t.trim().parse().map_err(|_| bad())?;
     SpinUp::new(w, t).map_err(|e| format!("--spin-up: {e}"))
+}
+
+/// A spin-up `arg` against the parameters: prescribed_hub_motion not set to 0 (the given
+/// names `given`), the ramp at least [`MIN_SPIN_UP_STEPS`] internal steps, OMEGA within the
+/// bound of the modes at speed.
+fn check_spin_up(arg: &str, s: &SpinUp, params: &Params, given: &[String]) -> Result<(), String> {
+    if !params.prescribed_hub_motion && given.iter().any(|g| g == "prescribed_hub_motion") {
+        return Err(format!(
+            "--spin-up {arg} prescribes the hub motion, and prescribed_hub_motion = 0 is given: \
+             drop one of the two"
+        ));
+    }
+    let h = params.internal_step;
+    if s.ramp < MIN_SPIN_UP_STEPS * h {
+        return Err(format!(
+            "--spin-up {arg}: T = {} s is shorter than {MIN_SPIN_UP_STEPS} internal steps \
+             (internal_step = {} s), too few to resolve the profile: allowed T >= {} s, or \
+             set a smaller internal_step",
+            bound(s.ramp),
+            bound(h),
+            bound(MIN_SPIN_UP_STEPS * h)
+        ));
+    }
+    check_hub_speed("--spin-up OMEGA", s.omega, params, false)
 }
 
 /// Builds the simulator for `params` and samples it as [`sampled`] does.
@@ -378,11 +442,12 @@ pub fn run(
     )
 }
 
-/// The paper's figure layout: hub angle (deg) and tip deflection (mm) against time after the
-/// impact, one curve per run (legend, trace), the intervals in `stuck` shaded.
+/// The paper's figure layout: hub angle (deg) and tip deflection (mm) against time (x axis
+/// labelled `xlabel`), one curve per run (legend, trace), the intervals in `stuck` shaded.
 pub fn plot_runs(
     path: &Path,
     title: &str,
+    xlabel: &str,
     runs: &[(&str, &Trace)],
     stuck: &[(f64, f64)],
 ) -> Result<(), String> {
@@ -398,7 +463,7 @@ pub fn plot_runs(
     plot::stacked(
         path,
         title,
-        "time after impact (s)",
+        xlabel,
         &[
             Panel::lines("hub angle (deg)", curves(|t| &t.hub_angle)),
             Panel::lines("tip deflection w(L) (mm)", curves(|t| &t.tip)),

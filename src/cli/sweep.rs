@@ -7,10 +7,11 @@
 //! over every internal step, end-of-run values at the stop time.
 
 use super::args::{ParamArgs, check_times};
+use super::limits::Size;
 use super::plot::{self, Curve, Panel};
 use super::simulate::{output_getter, sampled};
 use crate::fmi::variables::{self, Access, VarType, Variable};
-use crate::physics::params::Params;
+use crate::physics::params::{Params, bound};
 use crate::physics::simulator::{Derived, Outputs, Simulator};
 use std::path::Path;
 
@@ -322,7 +323,8 @@ fn summarise(
     Ok(())
 }
 
-/// Parses `START:STOP:COUNT` into COUNT evenly spaced velocities (m/s), ends included.
+/// Parses `START:STOP:COUNT` into COUNT evenly spaced velocities (m/s), ends included; a
+/// single velocity (COUNT = 1) needs START = STOP, which it is.
 pub fn parse_velocities(spec: &str) -> Result<Vec<f64>, String> {
     let parts: Vec<&str> = spec.split(':').collect();
     let bad = || format!("--v0 expects START:STOP:COUNT, got '{spec}'");
@@ -338,6 +340,12 @@ pub fn parse_velocities(spec: &str) -> Result<Vec<f64>, String> {
         ));
     }
     if count == 1 {
+        if start != stop {
+            return Err(format!(
+                "--v0 {spec}: COUNT = 1 is the single velocity START, which needs STOP = START \
+                 (--v0={start}:{start}:1), or COUNT >= 2 for START to STOP"
+            ));
+        }
         return Ok(vec![start]);
     }
     Ok((0..count)
@@ -386,6 +394,8 @@ pub struct SweepArgs<'a> {
     pub out: &'a Path,
     /// Plot output.
     pub plot: Option<&'a Path>,
+    /// Beyond the limits of [`super::limits`].
+    pub force: bool,
 }
 
 /// `flexarm sweep`: writes every row, then fails if any run failed.
@@ -403,6 +413,23 @@ pub fn cmd_sweep(a: &SweepArgs, p: &ParamArgs) -> Result<(), String> {
         Some(j) => return Err(format!("--jobs must be >= 1, got {j}")),
     };
     let params = p.load(None)?;
+    let runs = Size::run(a.stop_time, a.interval, params.internal_step).times(v0s.len() as u64);
+    // one row per velocity
+    Size {
+        rows: v0s.len() as u64,
+        ..runs
+    }
+    .check(
+        &format!(
+            "sweep of {} velocities, --stop-time {} --output-interval {} each (internal_step \
+                 {} s)",
+            v0s.len(),
+            bound(a.stop_time),
+            bound(a.interval),
+            bound(params.internal_step)
+        ),
+        a.force,
+    )?;
     // created before the runs, so that an unwritable path fails first
     let io = |e: std::io::Error| format!("{}: {e}", a.out.display());
     let mut file = std::fs::File::create(a.out).map_err(io)?;
@@ -453,7 +480,8 @@ pub fn cmd_sweep(a: &SweepArgs, p: &ParamArgs) -> Result<(), String> {
     }
 }
 
-/// One panel per numeric column against v0, points marked.
+/// One panel per numeric column against v0, points marked; the x axis spans every velocity,
+/// those whose runs failed too, and the title counts the failed runs.
 fn plot_sweep(path: &Path, rows: &[SweepRow], stop_time: f64) -> Result<(), String> {
     let v0 = COLUMNS
         .iter()
@@ -481,15 +509,24 @@ fn plot_sweep(path: &Path, rows: &[SweepRow], stop_time: f64) -> Result<(), Stri
             ylabel: label,
             curves: vec![Curve { legend: "", x, y }],
             markers: true,
+            y_range: None,
         })
         .collect();
-    plot::stacked(
+    let velocities: Vec<f64> = rows.iter().map(|r| r.values[v0]).collect();
+    let failed = rows.iter().filter(|r| r.error.is_some()).count();
+    let failed = match failed {
+        0 => String::new(),
+        f if f == rows.len() => format!(": all {f} runs failed (status column), nothing to plot"),
+        f => format!(": {f} runs failed (status column), not plotted"),
+    };
+    plot::stacked_over(
         path,
         &format!(
-            "flexarm sweep: {} velocities, {stop_time} s each",
+            "flexarm sweep: {} velocities, {stop_time} s each{failed}",
             rows.len()
         ),
         "impact velocity v0 (m/s)",
+        &velocities,
         &panels,
         &[],
     )?;
@@ -504,7 +541,9 @@ mod tests {
     #[test]
     fn velocities_parse() {
         assert_eq!(parse_velocities("-2:-1:3").unwrap(), vec![-2.0, -1.5, -1.0]);
-        assert_eq!(parse_velocities("-1.95:0:1").unwrap(), vec![-1.95]);
+        assert_eq!(parse_velocities("-1.95:-1.95:1").unwrap(), vec![-1.95]);
+        let e = parse_velocities("-1:-2:1").unwrap_err();
+        assert!(e.contains("COUNT = 1") && e.contains("--v0=-1:-1:1"), "{e}");
         assert!(parse_velocities("-2:-1").is_err());
         assert!(parse_velocities("-2:-1:0").is_err());
         assert!(parse_velocities("a:b:3").is_err());

@@ -3,8 +3,9 @@
 //! faer has no symmetric generalised eigensolver, so the problem is reduced with the Cholesky
 //! factor of M: A = L^-1 K L^-T, A y = omega^2 y, phi = L^-T y.
 
-use crate::physics::beam::{BeamModel, RotationalMatrices};
+use crate::physics::beam::{BeamModel, RotationalMatrices, root_tension_per_speed_squared};
 use crate::physics::linalg::FactorError;
+use crate::physics::params::Params;
 use faer::linalg::triangular_solve::{
     solve_lower_triangular_in_place, solve_upper_triangular_in_place,
 };
@@ -177,6 +178,19 @@ pub fn modes_at_speed(
     let mut at_speed = model.clone();
     at_speed.k_bb = rotational.stiffness_at_speed(model, omega);
     modes(&at_speed, hub, count)
+}
+
+/// The largest axial strain at the root for which the modes at speed hold (1): the beam of
+/// the model is inextensible, so the stretch that the centrifugal tension causes is ignored,
+/// and it changes the length, hence the frequencies, by a relative amount of the order of the
+/// strain. 1 % is also beyond the elastic limit of metals.
+pub const MAX_ROOT_STRAIN: f64 = 0.01;
+
+/// The largest hub speed |Omega| (rad/s) at which the centrifugal root tension Omega^2 S(0),
+/// S(0) = q L^2 / 2 + Mt L, strains the beam axially by at most [`MAX_ROOT_STRAIN`]:
+/// sqrt(MAX_ROOT_STRAIN E A / S(0)).
+pub fn max_hub_speed(p: &Params) -> f64 {
+    (MAX_ROOT_STRAIN * p.E * p.A / root_tension_per_speed_squared(p)).sqrt()
 }
 
 /// Above this many DOFs the dense reduction loses the low modes: the eigenvalues of

@@ -34,6 +34,8 @@ mod validation_spatial;
 mod validation_spatial_exact;
 #[path = "validation_spatial_rotating.rs"]
 mod validation_spatial_rotating;
+#[path = "validation_spatial_sim.rs"]
+mod validation_spatial_sim;
 #[path = "validation_spin_up.rs"]
 mod validation_spin_up;
 #[path = "validation_timoshenko.rs"]

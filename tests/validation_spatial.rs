@@ -28,12 +28,13 @@ pub(super) fn of_group(md: &SpatialModes, group: usize) -> Vec<usize> {
         .collect()
 }
 
-/// The Table I arm as a beam file (shear-rigid, no rotary inertia, EI2 = EI3) against the
+/// The Table I arm as a beam file (shear-rigid, no lag rotary inertia; flap: the strip on
+/// edge, EI2 = 625 EI3, with its rotary inertia) against the
 /// planar model at the same N. Both solve the same lag matrices (the element's lag block is
 /// the Hermite one to round-off); the planar dense solver's eigenvalue error is about
 /// eps omega_max^2, below 1e-9 relative on omega_1 at these meshes, the spatial K^-1 M one
 /// near round-off: 1e-9 relative. The in-plane modes have no out-of-plane motion (the planes
-/// are exactly decoupled: round-off), the flap modes equal the lag modes (clamped), and the
+/// are exactly decoupled: round-off), the flap modes are those of the strip on edge (clamped), and the
 /// shapes are the planar ones (eigenvector error eps / relative gap: 1e-7). At N = 6 the tip
 /// has a rotary inertia, J_t in the planar model.
 #[test]
@@ -97,10 +98,22 @@ fn table1_arm_reproduces_the_planar_modes() {
             println!("N = {n}, {hub:?}: largest relative difference {worst:e}");
             assert!(worst <= 1e-9, "N = {n}, {hub:?}: {worst:e}");
             if hub == Hub::Clamped {
+                // flap: the strip on edge (EI2 = E A b^2 / 12) with its rotary inertia
+                // i22 = m b^2 / 12, which lowers mode n of the Euler-Bernoulli beam of EI2 by
+                // a relative amount of order (lambda_n r / L)^2, r^2 = i22 / m
                 assert_eq!(flap.len(), 2 * n);
-                for (a, b) in lag.iter().zip(&flap) {
-                    let (x, y) = (md.omega[*a], md.omega[*b]);
-                    assert!((x - y).abs() <= 1e-9 * x, "{x} {y}");
+                let (ei2, i22) = (1443.1781911564783, 5.683382206338467e-05);
+                let flat = Params {
+                    I: ei2 / p.E,
+                    ..p.clone()
+                };
+                let bending = modes(&BeamModel::new(&flat), hub, 2 * n).unwrap();
+                let (m, r2) = (p.mass_per_length(), i22 / p.mass_per_length());
+                for (j, &k) in flap.iter().enumerate().take(6) {
+                    let (x, y) = (bending.omega[j], md.omega[k]);
+                    let lambda = p.L * (x * x * m / ei2).powf(0.25);
+                    let bound = lambda * lambda * r2 / (p.L * p.L);
+                    assert!(y < x && (x - y) / x <= bound, "flap {j}: {x} {y} {bound}");
                 }
             }
         }

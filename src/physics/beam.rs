@@ -167,6 +167,9 @@ pub enum Element {
         /// Shear parameter Phi = 12 EI / (kappa G A le^2) of one element (1).
         phi: f64,
     },
+    /// The spatial beam's element ([`crate::physics::spatial::element`]): six DOFs per node,
+    /// the model's [`BeamModel::spatial`] holds the rest.
+    Spatial,
 }
 
 impl Element {
@@ -187,20 +190,38 @@ impl Element {
         match self {
             Element::EulerBernoulli => "Euler-Bernoulli",
             Element::Timoshenko { .. } => "Timoshenko (shear-deformable)",
+            Element::Spatial => "spatial (exact static Timoshenko, 6x6 sections)",
         }
     }
 }
 
 /// Mass, stiffness and damping of the arm. Matrices of the full (slipping) system are
 /// `M = [[M_JJ, M_JB], [M_JB^T, M_BB]]`, `K = diag(0, K_BB)`, `C = diag(Fv, b1 M_BB + b2 K_BB)`.
+///
+/// One type serves both beams (docs/model.md, "One simulator, two beams"): the planar beam
+/// ([`BeamModel::new`], 2 DOFs per free node) and the spatial one
+/// ([`crate::physics::spatial::floating`], 6 DOFs per free node, `spatial` set). The simulator
+/// sees only the matrices, the hub row, the tip DOF and the root functional.
 #[derive(Clone, Debug)]
 pub struct BeamModel {
     /// Number of elements N.
     pub n_el: usize,
-    /// Element length le = L / N (m).
+    /// Element length le = L / N (m); the spatial beam's mean element length.
     pub le: f64,
-    /// Bending stiffness EI (N m^2).
+    /// Bending stiffness EI (N m^2) of the planar beam (1 for the spatial beam, whose root
+    /// functional is the moment itself).
     pub ei: f64,
+    /// DOFs per free node: 2 (planar: w and w' or psi) or 6 (spatial: u, theta).
+    pub dofs_per_node: usize,
+    /// Position of the tip's in-plane transverse DOF in its node: 0 planar (w), 1 spatial (the
+    /// circumferential displacement).
+    pub tip_offset: usize,
+    /// Distance of the tip from the hub axis (m): L planar.
+    pub tip_radius: f64,
+    /// Mass of the tip body, the impact's partner (kg).
+    pub tip_mass: f64,
+    /// The spatial beam's layout, rows and gravity sag (None: planar).
+    pub spatial: Option<Box<crate::physics::spatial::floating::SpatialParts>>,
     /// The element type.
     pub element: Element,
     /// Beam mass M_BB including the tip mass on the tip w DOF and the tip inertia J_t on the
@@ -232,14 +253,19 @@ impl BeamModel {
         let q = p.mass_per_length();
         let ei = p.ei();
         let element = Element::of(p);
-        // rho I: rotary inertia per length, only with the shear-deformable element
-        let rho_i = match element {
-            Element::EulerBernoulli => 0.0,
-            Element::Timoshenko { .. } => p.rotary_inertia_per_length(),
+        // the shear parameter of the shear-deformable element (None: Euler-Bernoulli)
+        let shear = match element {
+            Element::Timoshenko { phi } => Some(phi),
+            _ => None,
         };
-        let (ke, me) = match element {
-            Element::EulerBernoulli => (element_stiffness(ei, le), element_mass(q, le)),
-            Element::Timoshenko { phi } => (
+        // rho I: rotary inertia per length, only with the shear-deformable element
+        let rho_i = match shear {
+            None => 0.0,
+            Some(_) => p.rotary_inertia_per_length(),
+        };
+        let (ke, me) = match shear {
+            None => (element_stiffness(ei, le), element_mass(q, le)),
+            Some(phi) => (
                 timoshenko::element_stiffness(ei, le, phi),
                 timoshenko::element_mass(q, rho_i, le, phi),
             ),
@@ -249,9 +275,9 @@ impl BeamModel {
         let mut m_jb = vec![0.0; nb];
         for e in 0..n_el {
             let a = e as f64 * le;
-            let ce = match element {
-                Element::EulerBernoulli => element_coupling(q, a, le),
-                Element::Timoshenko { phi } => timoshenko::element_coupling(q, rho_i, a, le, phi),
+            let ce = match shear {
+                None => element_coupling(q, a, le),
+                Some(phi) => timoshenko::element_coupling(q, rho_i, a, le, phi),
             };
             // local DOF i -> global index (None for the clamped root node)
             let g = |i: usize| -> Option<usize> { (2 * e + i).checked_sub(2) };
@@ -281,6 +307,11 @@ impl BeamModel {
             n_el,
             le,
             ei,
+            dofs_per_node: 2,
+            tip_offset: 0,
+            tip_radius: p.L,
+            tip_mass: p.tip_mass,
+            spatial: None,
             element,
             m_bb,
             k_bb,
@@ -292,14 +323,25 @@ impl BeamModel {
         }
     }
 
-    /// Number of beam DOFs 2N.
+    /// Number of beam DOFs: 2N planar, 6N spatial.
     pub fn nb(&self) -> usize {
-        2 * self.n_el
+        self.dofs_per_node * self.n_el
     }
 
-    /// Index of the tip deflection w(L) in the beam block.
+    /// Index of the tip deflection w(L) in the beam block (spatial: the tip's circumferential
+    /// displacement, the lag deflection).
     pub fn tip(&self) -> usize {
-        2 * self.n_el - 2
+        self.dofs_per_node * (self.n_el - 1) + self.tip_offset
+    }
+
+    /// The root moment (N m) from the root functional [`BeamModel::root_curvature`]: EI times
+    /// the curvature for the planar beam, the functional itself (the lag bending moment about
+    /// section axis 3) for the spatial beam.
+    pub fn root_moment(&self, root: f64) -> f64 {
+        match self.element {
+            Element::Spatial => root,
+            _ => self.ei * root,
+        }
     }
 
     /// Sets the Rayleigh coefficients from the first two clamped frequencies and their damping
@@ -367,9 +409,11 @@ impl BeamModel {
 
     /// Bending curvature at the root from element 1's interpolation (1/m): w''(0) = (6 w1 -
     /// 2 le w1') / le^2 for Euler-Bernoulli, psi'(0) for the shear-deformable element. EI
-    /// times it is the root moment.
+    /// times it is the root moment. For the spatial beam the root lag moment M3 (N m) of
+    /// element 1's section forces ([`BeamModel::root_moment`] maps both to the moment).
     pub fn root_curvature(&self, q_b: &[f64]) -> f64 {
         match self.element {
+            Element::Spatial => self.spatial().rows.root_lag.dot(q_b),
             Element::EulerBernoulli => {
                 (6.0 * q_b[0] - 2.0 * self.le * q_b[1]) / (self.le * self.le)
             }
@@ -377,6 +421,13 @@ impl BeamModel {
                 timoshenko::root_rotation_gradient(q_b[0], q_b[1], self.le, phi)
             }
         }
+    }
+}
+
+impl BeamModel {
+    /// The spatial beam's parts (panics for the planar beam: a programming error).
+    pub fn spatial(&self) -> &crate::physics::spatial::floating::SpatialParts {
+        self.spatial.as_deref().expect("a spatial beam model")
     }
 }
 

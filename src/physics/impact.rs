@@ -21,18 +21,20 @@ pub fn hertz_k1(p: &Params) -> f64 {
     4.0 * p.hertz_qk / (3.0 * (p.delta1 + p.delta2) * (p.hertz_A + p.hertz_B).sqrt())
 }
 
-/// Me: effective mass of sphere and tip mass, 1/Me = 1/m_b + 1/Mt (kg), eq. (23).
-pub fn effective_mass(p: &Params) -> f64 {
-    1.0 / (1.0 / p.sphere_mass + 1.0 / p.tip_mass)
+/// Me: effective mass of the sphere and the tip mass `tip_mass` (kg), 1/Me = 1/m_b + 1/Mt
+/// (kg), eq. (23).
+pub fn effective_mass(p: &Params, tip_mass: f64) -> f64 {
+    1.0 / (1.0 / p.sphere_mass + 1.0 / tip_mass)
 }
 
-/// T_MH: Hertz contact time (s), eq. (24): 2.9432 (5 Me / (4 k1))^(2/5) |v0|^(-1/5). Zero when
-/// v0 = 0 (no impact).
-pub fn contact_time(p: &Params, v0: f64) -> f64 {
+/// T_MH: Hertz contact time (s), eq. (24): 2.9432 (5 Me / (4 k1))^(2/5) |v0|^(-1/5), with the
+/// tip mass `tip_mass` (kg). Zero when v0 = 0 (no impact).
+pub fn contact_time(p: &Params, tip_mass: f64, v0: f64) -> f64 {
     if v0 == 0.0 {
         return 0.0;
     }
-    2.9432 * (5.0 * effective_mass(p) / (4.0 * hertz_k1(p))).powf(0.4) * v0.abs().powf(-0.2)
+    let me = effective_mass(p, tip_mass);
+    2.9432 * (5.0 * me / (4.0 * hertz_k1(p))).powf(0.4) * v0.abs().powf(-0.2)
 }
 
 /// The unit-impulse pulse shape (1/T)(1 - cos 2 pi t / T) on 0 <= t <= T (1/s).
@@ -241,7 +243,7 @@ pub fn modal_impact(
 ) -> Impact {
     let nb = model.nb();
     let tip = model.tip();
-    let t_mh = contact_time(p, v0);
+    let t_mh = contact_time(p, model.tip_mass, v0);
     let t_pulse = PULSE_FACTOR * t_mh;
     let mut q_b = vec![0.0; nb];
     let mut v_b = vec![0.0; nb];
@@ -272,7 +274,7 @@ pub fn modal_impact(
 pub fn time_resolved_impact(model: &BeamModel, p: &Params, v0: f64, steps: usize) -> Impact {
     let nb = model.nb();
     let tip = model.tip();
-    let t_mh = contact_time(p, v0);
+    let t_mh = contact_time(p, model.tip_mass, v0);
     let t_pulse = PULSE_FACTOR * t_mh;
     let mut q = vec![0.0; nb];
     let mut v = vec![0.0; nb];

@@ -352,6 +352,11 @@ params! {
     /// communication point and located event (docs/model.md, error-controlled steps). Range
     /// [0, 0.1].
     relative_tolerance: f64 = 0.0, "1", Range::Closed(0.0, 0.1), false;
+    /// Gravity g along -z, the hub axis (m/s^2). It loads the spatial beam (a beam file) out
+    /// of the hub plane, and a run starts from the static sag under it; the planar beam moves
+    /// in the hub plane, which gravity does not load, so it leaves the planar beam unchanged.
+    /// Default 0. Range [0, 100] m/s^2: up to ten times Earth's.
+    gravity: f64 = 0.0, "m/s2", Range::Closed(0.0, 100.0), false;
 }
 
 impl Params {

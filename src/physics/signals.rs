@@ -156,14 +156,16 @@ signals! {
     hub_angle: f64, "rad";
     /// Hub angular speed theta'
     hub_speed: f64, "rad/s";
-    /// Elastic tip deflection w(L) from the rigid-body line
+    /// Elastic tip deflection w(L) from the rigid-body line (spatial beam: the lag deflection,
+    /// along the tip's circumferential direction in the hub plane)
     tip_deflection: f64, "m";
     /// Rate of the elastic tip deflection dw(L)/dt
     tip_deflection_rate: f64, "m/s";
     /// Transverse tip position L theta + w(L)
     tip_position: f64, "m";
     /// Root bending moment EI w''(0) (EI psi'(0) with shear deformation), from element 1's
-    /// interpolation
+    /// interpolation (spatial beam: the lag moment about section axis 3, from element 1's
+    /// section forces)
     root_moment: f64, "N.m";
     /// Torque the drive applies to the hub: motor torque plus bearing friction (stuck: the
     /// static reaction that holds the hub), or with prescribed_hub_motion the torque the
@@ -199,6 +201,25 @@ signals! {
     /// |w(L)| / L, the tip deflection relative to the length: the measure of the model's
     /// validity (docs/model.md, limits: 0.1 for the linear beam, 0.3 with rotational_effects)
     tip_deflection_ratio: f64, "1";
+}
+
+signals! {
+    /// The spatial beam's outputs (a beam file; zero for the planar beam), readable at any
+    /// time. Deflections and rotations are elastic, relative to the hub's rigid rotation, with
+    /// the static sag under gravity included.
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+    pub struct SpatialOutputs; table SPATIAL_OUTPUTS;
+    /// Spatial beam: the tip's elastic deflection along the hub axis z (flap, out of the hub
+    /// plane)
+    tip_flap_deflection: f64, "m";
+    /// Spatial beam: the tip's elastic rotation about its tangent (twist)
+    tip_twist: f64, "rad";
+    /// Spatial beam: the root section's bending moment about section axis 2 (flap), from
+    /// element 1's section forces
+    root_moment_flap: f64, "N.m";
+    /// Spatial beam: the root section's torque about its tangent, from element 1's section
+    /// forces
+    root_torque: f64, "N.m";
 }
 
 signals! {

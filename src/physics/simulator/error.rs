@@ -3,6 +3,7 @@
 use crate::physics::linalg::FactorError;
 use crate::physics::modes::ModesError;
 use crate::physics::params::ParamError;
+use crate::physics::spatial::floating::FloatingError;
 use std::fmt;
 
 /// Errors of the simulator.
@@ -44,6 +45,8 @@ pub enum SimError {
         /// Iterations made.
         iterations: usize,
     },
+    /// The spatial beam cannot be simulated with these parameters.
+    Spatial(FloatingError),
 }
 
 impl fmt::Display for SimError {
@@ -81,6 +84,7 @@ impl fmt::Display for SimError {
                 "numerical failure: a step with rotational effects did not converge in \
                  {iterations} iterations, even in 64 substeps"
             ),
+            SimError::Spatial(e) => write!(f, "{e}"),
         }
     }
 }
@@ -96,6 +100,12 @@ impl From<ParamError> for SimError {
 impl From<FactorError> for SimError {
     fn from(e: FactorError) -> Self {
         SimError::Factor(e)
+    }
+}
+
+impl From<FloatingError> for SimError {
+    fn from(e: FloatingError) -> Self {
+        SimError::Spatial(e)
     }
 }
 

@@ -1,8 +1,50 @@
 //! The Newmark factors, cached per step size.
 
 use super::{SimError, Simulator};
+use crate::physics::beam::BeamModel;
+use crate::physics::linalg::FactorError;
+use crate::physics::step::band_step::BandStepMatrix;
 use crate::physics::step::modal::ModalStep;
-use crate::physics::step::newmark::StepMatrix;
+use crate::physics::step::newmark::{Newmark, RefactorScratch, StepMatrix};
+
+/// The Newmark matrices of one step size in physical coordinates: the planar beam's node-block
+/// form or the spatial beam's general band.
+#[derive(Clone, Debug)]
+pub(super) enum PhysicalStep {
+    /// 2x2 node blocks, half-bandwidth 3 (the fused step).
+    Nodes(StepMatrix),
+    /// A general band (the spatial beam).
+    Band(BandStepMatrix),
+}
+
+impl PhysicalStep {
+    /// Factors `model`'s matrices for step `dt`.
+    fn new(nm: &Newmark, model: &BeamModel, dt: f64) -> Result<Self, FactorError> {
+        Ok(match model.spatial {
+            None => PhysicalStep::Nodes(StepMatrix::new(nm, model, dt)?),
+            Some(_) => PhysicalStep::Band(BandStepMatrix::new(nm, model, dt)?),
+        })
+    }
+
+    /// Refactors in place for `dt` (`scratch`: the node-block form's work space).
+    fn refactor(
+        &mut self,
+        nm: &Newmark,
+        model: &BeamModel,
+        dt: f64,
+        scratch: &mut Option<RefactorScratch>,
+    ) -> Result<(), FactorError> {
+        match self {
+            PhysicalStep::Nodes(m) => {
+                let scratch = scratch
+                    .as_mut()
+                    .expect("the node-block form has its scratch");
+                m.refactor(nm, model, dt, scratch)
+            }
+            PhysicalStep::Band(m) => m.refactor(nm, model, dt),
+        }
+    }
+}
 
 /// Factors of the Newmark effective matrices for one step size.
 #[derive(Clone, Debug)]
@@ -11,7 +53,7 @@ pub(super) struct StepFactor {
     /// Stuck: S_BB; slipping: [[M_JJ + gamma dt Fv, M_JB], [M_JB^T, S_BB]] (see
     /// [`StepMatrix`]), factored for `mat_dt`: a slot refactored for a new size with a modal
     /// basis refactors it when a banded step first needs it ([`Simulator::banded_factor`]).
-    pub mat: StepMatrix,
+    pub mat: PhysicalStep,
     pub mat_dt: f64,
     /// The same matrices in modal coordinates (when the simulator has a modal basis).
     pub modal: Option<ModalStep>,
@@ -34,7 +76,7 @@ impl Simulator {
             return Ok(i);
         }
         if self.factors.is_empty() {
-            let mat = StepMatrix::new(&self.newmark, &self.model, dt)?;
+            let mat = PhysicalStep::new(&self.newmark, &self.model, dt)?;
             let modal = match &self.modal {
                 Some(b) => {
                     Some(b.step_matrix(&self.newmark, self.model.m_jj, self.model.fv, dt)?)

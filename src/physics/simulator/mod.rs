@@ -30,7 +30,9 @@ use crate::physics::impact::{Impact, modal_impact};
 use crate::physics::linalg::ArrowSolver;
 use crate::physics::modes::{Hub, Modes, modes};
 use crate::physics::params::Params;
-pub use crate::physics::signals::{Derived, Inputs, Outputs};
+pub use crate::physics::signals::{Derived, Inputs, Outputs, SpatialOutputs};
+use crate::physics::spatial::floating;
+use crate::physics::spatial::mesh::SpatialBeam;
 use crate::physics::step::modal::{MODAL_MAX_DOFS, ModalBasis, ModalState};
 use crate::physics::step::newmark::{Newmark, RefactorScratch, split_interval};
 use crate::physics::validity::{LINEAR_TIP_RATIO, WARNING_KINDS, Warning, parameter_warnings};
@@ -93,8 +95,9 @@ pub struct Simulator {
     deflection_warned: bool,
     /// The next factor-cache slot a new step size goes to (see `factors`).
     next_slot: usize,
-    /// Work space for refactoring a cache slot in place.
-    refactor_scratch: RefactorScratch,
+    /// Work space for refactoring a cache slot of the node-block step in place (None for the
+    /// banded step of the spatial beam, which refactors in its own storage).
+    refactor_scratch: Option<RefactorScratch>,
     /// The start of the current internal step (see `events`).
     start: events::StepStart,
     /// The beam's state at the start of the current internal step, packed q | v | a or the
@@ -111,12 +114,30 @@ pub struct Simulator {
 }
 
 impl Simulator {
-    /// Builds the model, the impact initial state and the factorisations. Validates `params`.
+    /// Builds the model of the planar beam, the impact initial state and the
+    /// factorisations. Validates `params`.
     pub fn new(params: Params) -> Result<Self, SimError> {
+        Self::with_beam(params, None)
+    }
+    /// [`Simulator::new`] for the spatial beam `beam` (a beam file; None: the planar beam of
+    /// the parameters). The spatial beam takes its geometry, sections and tip mass from
+    /// `beam` and everything else (hub, friction, damping ratios, impact, Newmark, elements,
+    /// gravity) from `params`; see [`crate::physics::spatial::floating`].
+    pub fn with_beam(params: Params, beam: Option<&SpatialBeam>) -> Result<Self, SimError> {
         params.validate()?;
-        let mut model = BeamModel::new(&params);
         let n_modes = (params.impact_modes as usize).max(2);
-        let clamped = modes(&model, Hub::Clamped, n_modes)?;
+        let (mut model, clamped) = match beam {
+            None => {
+                let model = BeamModel::new(&params);
+                let clamped = modes(&model, Hub::Clamped, n_modes)?;
+                (model, clamped)
+            }
+            Some(b) => {
+                let model = floating::beam_model(b, &params)?;
+                let clamped = floating::impact_modes(&model, n_modes)?;
+                (model, clamped)
+            }
+        };
         let (w1, w2) = (clamped.omega[0], clamped.omega[1]);
         model.set_rayleigh(w1, w2, params.zeta1, params.zeta2);
         let zeta = impact_zetas(&params);
@@ -163,7 +184,10 @@ impl Simulator {
             stuck: !params.prescribed_hub_motion,
             ..state
         };
-        let tension = root_tension_per_speed_squared(&params);
+        let tension = match &model.spatial {
+            Some(parts) => parts.tension,
+            None => root_tension_per_speed_squared(&params),
+        };
         let mut modal = if nb <= MODAL_MAX_DOFS {
             Some(ModalBasis::new(&model)?)
         } else {
@@ -176,7 +200,14 @@ impl Simulator {
             gamma: params.newmark_gamma,
             beta: params.newmark_beta,
         };
-        let refactor_scratch = RefactorScratch::new(&newmark, &model, params.internal_step)?;
+        let refactor_scratch = match model.spatial {
+            None => Some(RefactorScratch::new(
+                &newmark,
+                &model,
+                params.internal_step,
+            )?),
+            Some(_) => None,
+        };
         let (held_q, held_v) = held_rows(&model, &mass);
         let packed = modal.as_ref().map_or(0, ModalBasis::packed_len);
         // room for the modal coordinates in the state and its backup: no allocation later
@@ -579,7 +610,7 @@ impl Simulator {
         }
         if !self.deflection_warned && !self.params.rotational_effects {
             // the linear beam's bound, checked at the end of each advance
-            let ratio = self.beam_functionals().tip_q.abs() / self.params.L;
+            let ratio = self.beam_functionals().tip_q.abs() / self.model.tip_radius;
             if ratio > LINEAR_TIP_RATIO {
                 self.warn_deflection(ratio, LINEAR_TIP_RATIO);
             }
@@ -602,7 +633,7 @@ impl Simulator {
     pub fn strike(&mut self, v_sphere: f64) -> Option<ImpactRecord> {
         self.sync();
         let s = &self.state;
-        let u_tip = self.params.L * s.theta_dot + s.v[self.model.tip()];
+        let u_tip = self.model.tip_radius * s.theta_dot + s.v[self.model.tip()];
         let v_rel = v_sphere - u_tip;
         if v_sphere == 0.0 || v_rel * v_sphere.signum() <= 0.0 {
             return None;

@@ -1,8 +1,9 @@
 //! The outputs and the energies of the current state.
 
 use super::state::Repr;
-use super::{Outputs, Simulator};
+use super::{Outputs, Simulator, SpatialOutputs};
 use crate::physics::linalg::dot;
+use crate::physics::spatial::floating::NodeMotion;
 use crate::physics::step::modal::Functionals;
 
 impl Simulator {
@@ -30,8 +31,8 @@ impl Simulator {
             hub_speed: s.theta_dot,
             tip_deflection: f.tip_q,
             tip_deflection_rate: f.tip_v,
-            tip_position: self.params.L * s.theta + f.tip_q,
-            root_moment: self.model.ei * f.root_curvature,
+            tip_position: self.model.tip_radius * s.theta + f.tip_q,
+            root_moment: self.model.root_moment(f.root_curvature),
             hub_drive_torque: tau_drive,
             friction_torque: friction,
             stuck: s.stuck && !s.resting,
@@ -44,8 +45,29 @@ impl Simulator {
             impacts: s.impacts.len() as u64,
             axial_tension_root: s.theta_dot * s.theta_dot * self.tension,
             hub_inertia_effective: hub_inertia,
-            tip_deflection_ratio: f.tip_q.abs() / self.params.L,
+            tip_deflection_ratio: f.tip_q.abs() / self.model.tip_radius,
         }
+    }
+    /// The spatial beam's outputs at the current state (zero for the planar beam).
+    pub fn spatial_outputs(&self) -> SpatialOutputs {
+        if self.model.spatial.is_none() {
+            return SpatialOutputs::default();
+        }
+        let [tip_flap, tip_twist, torque, flap] = self.beam_functionals().spatial;
+        SpatialOutputs {
+            tip_flap_deflection: tip_flap,
+            tip_twist,
+            root_moment_flap: flap,
+            root_torque: torque,
+        }
+    }
+    /// The displacement (m) and rotation (rad) of every free node of the spatial beam in the
+    /// hub frame, relative to the hub's rigid rotation, the sag included (None for the planar
+    /// beam).
+    pub fn node_motion(&mut self) -> Option<NodeMotion> {
+        self.sync();
+        let parts = self.model.spatial.as_ref()?;
+        Some(parts.node_motion(&self.state.q))
     }
     /// Kinetic + strain energy: 1/2 v^T M v + 1/2 q^T K q over the full DOFs, plus the
     /// second-order beam's kinetic and curvature terms with rotational effects (J).
@@ -87,10 +109,30 @@ impl Simulator {
     /// quadratic forms). The two agree to round-off; which one is used depends only on the
     /// state, so the outputs of a state do not depend on how it was reached.
     pub(super) fn beam_functionals(&self) -> Functionals {
-        match (self.repr, &self.modal) {
+        let mut f = match (self.repr, &self.modal) {
             (Repr::Both | Repr::Modal, Some(b)) => b.functionals(&self.state.modal),
             _ => self.physical_functionals(),
+        };
+        self.add_sag(&mut f);
+        f
+    }
+    /// Adds the static sag under gravity to the spatial beam's functionals (the simulator's
+    /// coordinates are measured from it) and its energy to the strain energy, which then
+    /// holds the potential of gravity as well (see [`crate::physics::spatial::floating`]).
+    fn add_sag(&self, f: &mut Functionals) {
+        let Some(parts) = &self.model.spatial else {
+            return;
+        };
+        if parts.sag.is_empty() {
+            return;
         }
+        let sag = &parts.sag;
+        f.tip_q += sag[self.model.tip()];
+        f.root_curvature += self.model.root_curvature(sag);
+        for (x, s) in f.spatial.iter_mut().zip(parts.rows.values(sag)) {
+            *x += s;
+        }
+        f.strain += parts.sag_energy;
     }
     /// [`Simulator::beam_functionals`] from q, v, a (which must be up to date).
     pub(super) fn physical_functionals(&self) -> Functionals {
@@ -103,6 +145,10 @@ impl Simulator {
             m_jb_a: dot(&m.m_jb, &s.a),
             kinetic: 0.5 * m.m_bb.quad(&s.v),
             strain: 0.5 * m.k_bb.quad(&s.q),
+            spatial: match &m.spatial {
+                Some(parts) => parts.rows.values(&s.q),
+                None => [0.0; 4],
+            },
         };
         self.add_second_order(&mut f);
         f

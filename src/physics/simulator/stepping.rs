@@ -1,6 +1,7 @@
 //! One internal step: banded (physical coordinates) or a run of steps in clamped modal
 //! coordinates, with the hub's predictor and corrector and the energy bookkeeping.
 
+use super::factors::PhysicalStep;
 use super::state::Repr;
 use super::stick_slip::Check;
 use super::{SimError, Simulator};
@@ -31,9 +32,22 @@ impl Simulator {
         self.repr = Repr::Physical;
         let s = &mut self.state;
         s.modal.clear();
-        let (x_theta, sums) =
-            self.newmark
-                .fused_step(dt, mat, hub, &mut s.q, &mut s.v, &mut s.a, &mut self.v_old);
+        let (x_theta, sums) = match mat {
+            PhysicalStep::Nodes(m) => {
+                self.newmark
+                    .fused_step(dt, m, hub, &mut s.q, &mut s.v, &mut s.a, &mut self.v_old)
+            }
+            PhysicalStep::Band(m) => self.newmark.band_step(
+                dt,
+                m,
+                hub,
+                &mut s.q,
+                &mut s.v,
+                &mut s.a,
+                &mut self.v_old,
+                &mut self.t1,
+            ),
+        };
         Ok(self.finish_step(dt, x_theta, sums, w_old, coulomb_old))
     }
     /// One step of length dt in modal coordinates from the packed ones of the state (a

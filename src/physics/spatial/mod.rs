@@ -7,6 +7,8 @@
 //!   shape functions, consistent mass and load).
 //! - `mesh`: key points, twist, stations, element frames, global assembly in the hub frame.
 //! - `beam_file`: the JSON beam file.
+//! - [`floating`]: the beam on the hub as the simulator's model (hub row, tip axes, output
+//!   functionals, gravity sag) and the clamped modes the tip impact excites.
 //! - `modes`: clamped and hub-free modes with their kinetic-energy shares.
 //! - `rotating`: the modes at a constant hub speed (centrifugal prestress, spin softening).
 //!
@@ -36,6 +38,7 @@
 
 pub mod beam_file;
 pub mod element;
+pub mod floating;
 pub mod mesh;
 pub mod modes;
 pub mod properties;

@@ -75,6 +75,9 @@ pub(crate) struct ModalBasis {
     tip: Vec<f64>,
     /// Root curvature of phi_i (1/m per unit eta); 0 for the padding.
     root: Vec<f64>,
+    /// The spatial beam's output functionals of phi_i (tip flap, tip twist, root torque,
+    /// root flap moment; padded to np), empty for the planar beam.
+    spatial: Vec<[f64; 4]>,
 }
 
 /// The linear and quadratic functionals of the beam state that the outputs need, from the
@@ -95,6 +98,9 @@ pub(crate) struct Functionals {
     pub kinetic: f64,
     /// 1/2 q^T K_BB q (J).
     pub strain: f64,
+    /// The spatial beam's functionals (tip flap, tip twist, root torque, root flap moment;
+    /// zero for the planar beam).
+    pub spatial: [f64; 4],
 }
 
 /// The diagonal Newmark matrix of one step size dt in modal coordinates.
@@ -149,7 +155,11 @@ impl ModalBasis {
     pub fn new(model: &BeamModel) -> Result<Self, ModesError> {
         let nb = model.nb();
         let np = nb.div_ceil(LANES) * LANES;
-        let md = modes(model, Hub::Clamped, nb)?;
+        let md = match model.spatial {
+            None => modes(model, Hub::Clamped, nb)?,
+            Some(_) => crate::physics::spatial::floating::clamped_modes(model)
+                .map_err(|e| ModesError::Eigen(e.to_string()))?,
+        };
         if md.shapes.len() != nb {
             return Err(ModesError::Incomplete {
                 found: md.shapes.len(),
@@ -159,6 +169,7 @@ impl ModalBasis {
         let mut phi = vec![0.0; nb * np];
         let (mut k, mut c, mut g) = (vec![0.0; np], vec![0.0; np], vec![0.0; np]);
         let (mut tip, mut root) = (vec![0.0; np], vec![0.0; np]);
+        let mut spatial = vec![[0.0; 4]; if model.spatial.is_some() { np } else { 0 }];
         // X = M_BB Phi, column i = M_BB phi_i
         let mut x = Mat::<f64>::zeros(nb, nb);
         let mut mphi = vec![0.0; nb];
@@ -170,6 +181,9 @@ impl ModalBasis {
             g[i] = crate::physics::linalg::dot(&s, &model.m_jb);
             tip[i] = s[model.tip()];
             root[i] = model.root_curvature(&s);
+            if let Some(parts) = &model.spatial {
+                spatial[i] = parts.rows.values(&s);
+            }
             model.m_bb.mul_vec(&s, &mut mphi);
             for (j, v) in mphi.iter().enumerate() {
                 x[(j, i)] = *v;
@@ -236,6 +250,7 @@ impl ModalBasis {
             g,
             tip,
             root,
+            spatial,
         })
     }
 
@@ -273,7 +288,19 @@ impl ModalBasis {
             m_jb_a: ga.accumulated_sum(),
             kinetic: 0.5 * ke.accumulated_sum(),
             strain: 0.5 * pe.accumulated_sum(),
+            spatial: self.spatial_values(eta),
         }
+    }
+
+    /// The spatial functionals at the modal displacements `eta` (zero for the planar beam).
+    fn spatial_values(&self, eta: &[f64]) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        for (row, e) in self.spatial.iter().zip(eta) {
+            for k in 0..4 {
+                out[k] += row[k] * e;
+            }
+        }
+        out
     }
 
     /// Accelerations consistent with eta, eta' (the modal model's equilibrium), in place in

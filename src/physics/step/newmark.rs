@@ -31,7 +31,7 @@ impl Newmark {
 
     /// The coefficients of M and K in [`Newmark::effective`]: 1 + gamma dt b1 and
     /// gamma dt b2 + beta dt^2.
-    fn effective_coefficients(&self, b1: f64, b2: f64, dt: f64) -> (f64, f64) {
+    pub(crate) fn effective_coefficients(&self, b1: f64, b2: f64, dt: f64) -> (f64, f64) {
         let g = self.gamma * dt;
         (1.0 + g * b1, g * b2 + self.beta * dt * dt)
     }

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleArm"
-  guid="{327f02f4-0c80-fe7c-ccc6-57454075a79b}"
+  guid="{986ef3f0-186b-2518-1214-8d7f6b1aed31}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -65,6 +65,7 @@
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
+    <Unit name="m/s2"/>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
@@ -238,133 +239,136 @@
       <Real unit="1" start="0" min="0" max="0.1"/>
     </ScalarVariable>
     <!-- 38 -->
+    <ScalarVariable name="gravity" valueReference="38" description="Gravity g along -z, the hub axis (m/s^2). It loads the spatial beam (a beam file) out of the hub plane, and a run starts from the static sag under it; the planar beam moves in the hub plane, which gravity does not load, so it leaves the planar beam unchanged. Default 0. Range [0, 100] m/s^2: up to ten times Earth&apos;s." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <!-- 39 -->
     <ScalarVariable name="hub_torque" valueReference="100" description="Hub motor torque tau_m, held over each communication step" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 40 -->
     <ScalarVariable name="impact_trigger" valueReference="101" description="A sphere strikes the tip at the start of the step in which this becomes true" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 41 -->
     <ScalarVariable name="impact_sphere_velocity" valueReference="102" description="Velocity of the sphere of a triggered impact, transverse, signed" causality="input" variability="continuous">
       <Real unit="m/s" start="-1.95"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 42 -->
     <ScalarVariable name="hub_acceleration_command" valueReference="103" description="Hub acceleration theta&apos;&apos; imposed by the drive, held over each communication step (with prescribed_hub_motion; ignored otherwise)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 43 -->
     <ScalarVariable name="hub_angle" valueReference="200" description="Hub angle theta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 44 -->
     <ScalarVariable name="hub_speed" valueReference="201" description="Hub angular speed theta&apos;" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 44 -->
-    <ScalarVariable name="tip_deflection" valueReference="202" description="Elastic tip deflection w(L) from the rigid-body line" causality="output" variability="continuous" initial="calculated">
+    <!-- 45 -->
+    <ScalarVariable name="tip_deflection" valueReference="202" description="Elastic tip deflection w(L) from the rigid-body line (spatial beam: the lag deflection, along the tip&apos;s circumferential direction in the hub plane)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 46 -->
     <ScalarVariable name="tip_deflection_rate" valueReference="203" description="Rate of the elastic tip deflection dw(L)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 47 -->
     <ScalarVariable name="tip_position" valueReference="204" description="Transverse tip position L theta + w(L)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 47 -->
-    <ScalarVariable name="root_moment" valueReference="205" description="Root bending moment EI w&apos;&apos;(0) (EI psi&apos;(0) with shear deformation), from element 1&apos;s interpolation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="hub_drive_torque" valueReference="206" description="Torque the drive applies to the hub: motor torque plus bearing friction (stuck: the static reaction that holds the hub), or with prescribed_hub_motion the torque the drive supplies; in every mode the rate of the arm&apos;s angular momentum about the axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment" valueReference="205" description="Root bending moment EI w&apos;&apos;(0) (EI psi&apos;(0) with shear deformation), from element 1&apos;s interpolation (spatial beam: the lag moment about section axis 3, from element 1&apos;s section forces)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="friction_torque" valueReference="207" description="Hub friction torque: static reaction while stuck, Coulomb plus viscous while slipping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub_drive_torque" valueReference="206" description="Torque the drive applies to the hub: motor torque plus bearing friction (stuck: the static reaction that holds the hub), or with prescribed_hub_motion the torque the drive supplies; in every mode the rate of the arm&apos;s angular momentum about the axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 50 -->
+    <ScalarVariable name="friction_torque" valueReference="207" description="Hub friction torque: static reaction while stuck, Coulomb plus viscous while slipping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 51 -->
     <ScalarVariable name="stuck" valueReference="208" description="Whether static friction holds the hub" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 52 -->
     <ScalarVariable name="stick_slip_transitions" valueReference="209" description="Number of stick/slip transitions so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 53 -->
     <ScalarVariable name="beam_kinetic_energy" valueReference="210" description="Beam kinetic energy 1/2 q_B&apos;^T M_BB q_B&apos; (elastic motion, tip mass included)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 54 -->
     <ScalarVariable name="mechanical_energy" valueReference="211" description="Kinetic plus strain energy of hub, beam and tip mass" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 55 -->
     <ScalarVariable name="dissipated_energy" valueReference="212" description="Energy dissipated by Rayleigh damping, viscous and Coulomb friction and stick capture, accumulated" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 56 -->
     <ScalarVariable name="motor_work" valueReference="213" description="Work of the motor, accumulated: of the hub torque input, or with prescribed_hub_motion of the drive (the integral of hub_drive_torque times hub_speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 57 -->
     <ScalarVariable name="impact_energy" valueReference="214" description="Mechanical energy added by impacts triggered during the run, accumulated" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 58 -->
     <ScalarVariable name="impacts" valueReference="215" description="Number of impacts triggered during the run" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 59 -->
     <ScalarVariable name="axial_tension_root" valueReference="216" description="Centrifugal axial tension at the root theta&apos;^2 (rho A L^2 / 2 + M_t L), the load that keeps beam and tip mass on their circles (with or without rotational_effects)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 60 -->
     <ScalarVariable name="hub_inertia_effective" valueReference="217" description="Moment of inertia about the hub axis the model uses: with rotational_effects int dm ((x + u)^2 + w^2) of the deflected arm (u = u2 + u4, the foreshortening, to second order in the deflection) plus J_H and the tip&apos;s, M_JJ without" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 61 -->
     <ScalarVariable name="tip_deflection_ratio" valueReference="218" description="|w(L)| / L, the tip deflection relative to the length: the measure of the model&apos;s validity (docs/model.md, limits: 0.1 for the linear beam, 0.3 with rotational_effects)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 62 -->
     <ScalarVariable name="restitution" valueReference="300" description="Coefficient of restitution e used (energy balance or override)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 63 -->
     <ScalarVariable name="contact_time" valueReference="301" description="Hertz contact time T_MH, eq. (24)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 64 -->
     <ScalarVariable name="pulse_duration" valueReference="302" description="Force-pulse length T = 1.0873 T_MH" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 65 -->
     <ScalarVariable name="impulse" valueReference="303" description="Impact impulse m_b (1 + e) |v0|" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 66 -->
     <ScalarVariable name="omega1" valueReference="304" description="First clamped natural frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 67 -->
     <ScalarVariable name="omega2" valueReference="305" description="Second clamped natural frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 68 -->
     <ScalarVariable name="rayleigh_b1" valueReference="306" description="Mass-proportional Rayleigh coefficient b1, eq. (14)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 69 -->
     <ScalarVariable name="rayleigh_b2" valueReference="307" description="Stiffness-proportional Rayleigh coefficient b2, eq. (14)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
@@ -383,9 +387,9 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
+      <Unknown index="61"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
@@ -412,6 +416,7 @@
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
+      <Unknown index="69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,7 +1,8 @@
 //! `flexarm modes --beam FILE`: the JSON of a spatial beam's modes (the planar keys and the
-//! energy shares), the Table I arm file against the planar `modes`, and the errors.
+//! energy shares), the Table I arm file against the planar `modes`, and the errors;
+//! `flexarm simulate --beam FILE`: its columns against the planar run.
 
-use crate::cli::{fails, ok_stdout, tmp};
+use crate::cli::{fails, ok_stdout, read_csv, tmp};
 
 const TABLE1: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -120,4 +121,73 @@ fn beam_file_errors_are_reported() {
     assert!(err.contains("at most 200 elements"), "{err}");
     let err = fails(&["modes", "--beam", "/nonexistent/beam.json"]);
     assert!(err.contains("/nonexistent/beam.json"), "{err}");
+}
+
+/// `simulate --beam` with the Table I file: the planar columns first, each within 1e-9 of its
+/// scale of the planar run (tests/validation_spatial_sim.rs derives the bound), then the
+/// spatial outputs and the nodes' displacements and rotations in the hub frame, the
+/// out-of-plane ones at rest; the tip node's y displacement is the tip deflection.
+#[test]
+fn simulate_a_beam_file() {
+    let (planar, spatial) = (tmp("planar.csv"), tmp("spatial.csv"));
+    let run = |out: &std::path::PathBuf, beam: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "--stop-time",
+            "0.3",
+            "--set",
+            "elements=6",
+            "--nodes",
+        ];
+        args.extend_from_slice(beam);
+        args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+        ok_stdout(&args);
+    };
+    run(&planar, &[]);
+    run(&spatial, &["--beam", TABLE1]);
+    let ((hp, a), (hs, b)) = (read_csv(&planar), read_csv(&spatial));
+    let col = |h: &[String], name: &str| h.iter().position(|x| x == name).unwrap();
+    let planar_cols = hp.iter().take_while(|x| !x.starts_with("node_")).count();
+    assert_eq!(hs[..planar_cols], hp[..planar_cols]);
+    for c in 1..planar_cols {
+        let scale = a.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+        for (x, y) in a.iter().zip(&b) {
+            assert!(
+                (x[c] - y[c]).abs() <= 1e-9 * scale,
+                "{}: {} {}",
+                hp[c],
+                x[c],
+                y[c]
+            );
+        }
+    }
+    let tip = col(&hs, "tip_deflection");
+    for name in ["tip_flap_deflection", "tip_twist", "node_displacement_6_z"] {
+        let k = col(&hs, name);
+        assert!(
+            b.iter()
+                .all(|r| r[k].abs() <= 1e-12 * r[tip].abs().max(1e-3)),
+            "{name}"
+        );
+    }
+    let (k, last) = (col(&hs, "node_displacement_6_y"), hs.len() - 1);
+    assert_eq!(hs[last], "node_rotation_6_z");
+    // (the outputs may come from modal coordinates, the nodes from the physical ones)
+    assert!(
+        b.iter()
+            .all(|r| (r[k] - r[tip]).abs() <= 1e-12 * r[tip].abs().max(1e-6))
+    );
+    // the simulator's beam sits on the hub
+    let clamped = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/beams/straight_isotropic.json"
+    );
+    let err = fails(&[
+        "simulate",
+        "--beam",
+        clamped,
+        "--out",
+        spatial.to_str().unwrap(),
+    ]);
+    assert!(err.contains("use root \"hub\""), "{err}");
 }

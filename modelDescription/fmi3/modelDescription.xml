@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="FlexibleArm"
-  instantiationToken="{3d1cbd28-88f5-cc14-922a-442ae1577f89}"
+  instantiationToken="{f161ac92-81ed-5d81-0f6d-79477d69d4ee}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -69,6 +69,7 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2"/>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
@@ -132,16 +133,17 @@
     <Boolean name="rotational_effects" valueReference="35" description="Rotational effects of the hub speed (Boolean): false (0) = the paper&apos;s model, linear in the deflection and in theta&apos;; true (1) = the beam to second order in its deflection (docs/model.md): centrifugal stiffening theta&apos;^2 G and spin softening -theta&apos;^2 M_s, the deflection-dependent hub inertia J(q_B) and the Coriolis torque on the hub, and the nonlinear inertia of the foreshortening and the nonlinear curvature, which act also with the hub held. The speed terms matter when theta&apos;^2 is no longer small against omega1^2 (the first clamped mode rises by about 3 % at theta&apos; = 0.6 omega1), the deflection terms beyond a tip deflection of 0.1 L; valid to 0.3 L (a warning), an error beyond 0.5 L. A step costs over 1000 times a linear one. Needs the Euler-Bernoulli element and average-acceleration Newmark constants. Default false." causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Boolean name="prescribed_hub_motion" valueReference="36" description="Prescribed hub motion (Boolean): false (0) = the hub is free and held or released by friction; true (1) = a drive imposes the hub acceleration hub_acceleration_command, theta and theta&apos; follow from it exactly, friction does not act and hub_drive_torque is the torque the drive supplies. Needs average-acceleration Newmark constants. Default false." causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="relative_tolerance" valueReference="37" description="Relative tolerance of the local error per internal step (1). 0 (the default): fixed steps of internal_step. Above 0: the step follows the Zienkiewicz-Xie estimate of the Newmark step&apos;s local displacement error, h^2 |beta - 1/6| |a1 - a0| in the kinetic metric, against this tolerance times the size of the configuration so far; steps are internal_step / 2^k, never longer than internal_step, and still land on every communication point and located event (docs/model.md, error-controlled steps). Range [0, 0.1]." causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="0.1" start="0"/>
+    <Float64 name="gravity" valueReference="38" description="Gravity g along -z, the hub axis (m/s^2). It loads the spatial beam (a beam file) out of the hub plane, and a run starts from the static sag under it; the planar beam moves in the hub plane, which gravity does not load, so it leaves the planar beam unchanged. Default 0. Range [0, 100] m/s^2: up to ten times Earth&apos;s." causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" max="100" start="0"/>
     <Float64 name="hub_torque" valueReference="100" description="Hub motor torque tau_m, held over each communication step" causality="input" variability="continuous" unit="N.m" start="0"/>
     <Boolean name="impact_trigger" valueReference="101" description="A sphere strikes the tip at the start of the step in which this becomes true" causality="input" variability="discrete" start="false"/>
     <Float64 name="impact_sphere_velocity" valueReference="102" description="Velocity of the sphere of a triggered impact, transverse, signed" causality="input" variability="continuous" unit="m/s" start="-1.95"/>
     <Float64 name="hub_acceleration_command" valueReference="103" description="Hub acceleration theta&apos;&apos; imposed by the drive, held over each communication step (with prescribed_hub_motion; ignored otherwise)" causality="input" variability="continuous" unit="rad/s2" start="0"/>
     <Float64 name="hub_angle" valueReference="200" description="Hub angle theta" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="hub_speed" valueReference="201" description="Hub angular speed theta&apos;" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="tip_deflection" valueReference="202" description="Elastic tip deflection w(L) from the rigid-body line" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="tip_deflection" valueReference="202" description="Elastic tip deflection w(L) from the rigid-body line (spatial beam: the lag deflection, along the tip&apos;s circumferential direction in the hub plane)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
     <Float64 name="tip_deflection_rate" valueReference="203" description="Rate of the elastic tip deflection dw(L)/dt" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="tip_position" valueReference="204" description="Transverse tip position L theta + w(L)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="root_moment" valueReference="205" description="Root bending moment EI w&apos;&apos;(0) (EI psi&apos;(0) with shear deformation), from element 1&apos;s interpolation" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment" valueReference="205" description="Root bending moment EI w&apos;&apos;(0) (EI psi&apos;(0) with shear deformation), from element 1&apos;s interpolation (spatial beam: the lag moment about section axis 3, from element 1&apos;s section forces)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="hub_drive_torque" valueReference="206" description="Torque the drive applies to the hub: motor torque plus bearing friction (stuck: the static reaction that holds the hub), or with prescribed_hub_motion the torque the drive supplies; in every mode the rate of the arm&apos;s angular momentum about the axis" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="friction_torque" valueReference="207" description="Hub friction torque: static reaction while stuck, Coulomb plus viscous while slipping" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Boolean name="stuck" valueReference="208" description="Whether static friction holds the hub" causality="output" variability="discrete" initial="calculated"/>

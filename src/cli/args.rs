@@ -186,6 +186,12 @@ pub enum Cmd {
         /// (node 0 at the hub is clamped and omitted), as the FMI 3.0 arrays.
         #[arg(long)]
         nodes: bool,
+        /// Spatial beam file (JSON, docs/beam-file.md, root "hub"): simulate that beam with N
+        /// = `elements` elements; the CSV adds tip_flap_deflection, tip_twist,
+        /// root_moment_flap and root_torque, and with `--nodes` the nodes' displacements and
+        /// rotations in the hub frame (node_displacement_j_x ... node_rotation_j_z).
+        #[arg(long, value_name = "FILE")]
+        beam: Option<PathBuf>,
         /// Drive the hub with the spin-up of Kane, Ryan and Banerjee: theta'' = (OMEGA/T)
         /// (1 - cos(2 pi t/T)) for t < T, 0 after (OMEGA in rad/s, T in s). Sets
         /// prescribed_hub_motion (an explicit prescribed_hub_motion=0 is an error); the

@@ -78,6 +78,7 @@ pub fn main() -> ExitCode {
             plot,
             events,
             nodes,
+            beam,
             spin_up,
             force,
         } => simulate::cmd_simulate(
@@ -88,6 +89,7 @@ pub fn main() -> ExitCode {
                 plot: plot.as_deref(),
                 events: events.as_deref(),
                 nodes: *nodes,
+                beam: beam.as_deref(),
                 spin_up: spin_up.as_deref(),
                 force: force.force,
             },

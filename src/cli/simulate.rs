@@ -7,7 +7,10 @@ use super::plot::{self, Curve, Panel};
 use crate::fmi::variables::{self, Access, VarType, Variable};
 use crate::physics::beam::{node_deflections, node_rotations};
 use crate::physics::params::{Params, bound};
+use crate::physics::signals::{SPATIAL_OUTPUTS, SpatialOutputs};
 use crate::physics::simulator::{Inputs, Outputs, SimError, Simulator};
+use crate::physics::spatial::beam_file;
+use crate::physics::spatial::floating::NodeMotion;
 use crate::physics::spin_up::SpinUp;
 use crate::physics::step::newmark::split_interval;
 use std::fs::File;
@@ -122,6 +125,8 @@ pub struct CsvRows<'a> {
     cols: Vec<OutputColumn>,
     /// Beam nodes N whose deflections and rotations follow the outputs (0: none).
     nodes: usize,
+    /// Whether the spatial beam's outputs follow the outputs.
+    pub spatial: bool,
     /// Rows written.
     pub rows: u64,
 }
@@ -136,26 +141,84 @@ impl<'a> CsvRows<'a> {
     /// and `node_rotation_1..N` for `nodes` = N > 0 (rows then go through
     /// [`CsvRows::row_nodes`]).
     pub fn with_nodes(path: &'a Path, nodes: usize) -> Result<Self, String> {
+        Self::open(path, nodes, false)
+    }
+
+    /// Creates `path` for a spatial beam and writes the header: the outputs, the spatial
+    /// outputs ([`SPATIAL_OUTPUTS`]) and for `nodes` = N > 0 `node_displacement_j_x..z` (m),
+    /// then `node_rotation_j_x..z` (rad) of nodes j = 1..N in the hub frame (rows through
+    /// [`CsvRows::row_spatial`]).
+    pub fn spatial(path: &'a Path, nodes: usize) -> Result<Self, String> {
+        Self::open(path, nodes, true)
+    }
+
+    fn open(path: &'a Path, nodes: usize, spatial: bool) -> Result<Self, String> {
         let f = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut s = Self {
             w: BufWriter::with_capacity(1 << 16, f),
             path,
             cols: output_columns(),
             nodes,
+            spatial,
             rows: 0,
         };
         let mut header = String::from("time");
-        for (c, _) in &s.cols {
+        let extra = SPATIAL_OUTPUTS.iter().map(|c| c.name).filter(|_| spatial);
+        for name in s.cols.iter().map(|(c, _)| c.name).chain(extra) {
             header.push(',');
-            header.push_str(c.name);
+            header.push_str(name);
         }
+        let axes: &[&str] = if spatial { &["_x", "_y", "_z"] } else { &[""] };
         for name in ["node_deflection", "node_rotation"] {
+            let name = match (spatial, name) {
+                (true, "node_deflection") => "node_displacement",
+                _ => name,
+            };
             for j in 1..=nodes {
-                header.push_str(&format!(",{name}_{j}"));
+                for axis in axes {
+                    header.push_str(&format!(",{name}_{j}{axis}"));
+                }
             }
         }
         writeln!(s.w, "{header}").map_err(|e| s.io(e))?;
         Ok(s)
+    }
+
+    /// Writes one row of a spatial beam: time, every output, every spatial output and, for
+    /// a file with node columns, the nodes' `motion`.
+    pub fn row_spatial(
+        &mut self,
+        t: f64,
+        o: &Outputs,
+        spatial: &SpatialOutputs,
+        motion: Option<&NodeMotion>,
+    ) -> Result<(), String> {
+        let mut r = self.write_outputs(t, o);
+        for c in SPATIAL_OUTPUTS {
+            let x = (c.get)(spatial);
+            r = r.and_then(|()| write!(self.w, ",{x:e}"));
+        }
+        if let (true, Some((u, rot))) = (self.nodes > 0, motion) {
+            for x in u.iter().chain(rot).flatten() {
+                r = r.and_then(|()| write!(self.w, ",{x:e}"));
+            }
+        }
+        r.and_then(|()| writeln!(self.w)).map_err(|e| self.io(e))?;
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Writes time and every output (no line end).
+    fn write_outputs(&mut self, t: f64, o: &Outputs) -> std::io::Result<()> {
+        let mut r = write!(self.w, "{t:e}");
+        for (c, get) in &self.cols {
+            let x = get(o);
+            r = r.and_then(|()| match c.ty {
+                VarType::Real => write!(self.w, ",{x:e}"),
+                VarType::Integer | VarType::Boolean => write!(self.w, ",{}", x as i64),
+            });
+        }
+        r
     }
 
     fn io(&self, e: std::io::Error) -> String {
@@ -171,14 +234,7 @@ impl<'a> CsvRows<'a> {
     /// Writes one row as [`CsvRows::row`], then the node columns from the beam-block values
     /// `q_b` (a state's q_B: w_j (m), w_j' (rad) of nodes j = 1..N, node 0 clamped and omitted).
     pub fn row_nodes(&mut self, t: f64, o: &Outputs, q_b: &[f64]) -> Result<(), String> {
-        let mut r = write!(self.w, "{t:e}");
-        for (c, get) in &self.cols {
-            let x = get(o);
-            r = r.and_then(|()| match c.ty {
-                VarType::Real => write!(self.w, ",{x:e}"),
-                VarType::Integer | VarType::Boolean => write!(self.w, ",{}", x as i64),
-            });
-        }
+        let mut r = self.write_outputs(t, o);
         if self.nodes > 0 {
             for x in node_deflections(q_b).chain(node_rotations(q_b)) {
                 r = r.and_then(|()| write!(self.w, ",{x:e}"));
@@ -318,6 +374,8 @@ pub struct SimulateArgs<'a> {
     pub events: Option<&'a Path>,
     /// Append the beam nodes' deflections and rotations.
     pub nodes: bool,
+    /// A spatial beam file.
+    pub beam: Option<&'a Path>,
     /// `OMEGA,T` of a spin-up.
     pub spin_up: Option<&'a str>,
     /// Beyond the limits of [`super::limits`].
@@ -359,8 +417,15 @@ pub fn cmd_simulate(a: &SimulateArgs, p: &ParamArgs) -> Result<(), String> {
     let mut trace = a.plot.map(|_| Trace::new(size.rows));
     let n_nodes = if a.nodes { params.elements as usize } else { 0 };
     let out = a.out;
-    let mut csv = CsvRows::with_nodes(out, n_nodes)?;
-    let mut sim = Simulator::new(params).map_err(|e| e.to_string())?;
+    let beam = a
+        .beam
+        .map(|path| beam_file::load(path).map_err(|e| e.to_string()))
+        .transpose()?;
+    let mut sim = Simulator::with_beam(params, beam.as_ref()).map_err(|e| e.to_string())?;
+    let mut csv = match beam {
+        None => CsvRows::with_nodes(out, n_nodes)?,
+        Some(_) => CsvRows::spatial(out, n_nodes)?,
+    };
     let result = sampled_sim(
         &mut sim,
         time.stop_time,
@@ -370,7 +435,10 @@ pub fn cmd_simulate(a: &SimulateArgs, p: &ParamArgs) -> Result<(), String> {
             if let Some(tr) = trace.as_mut() {
                 tr.push(t, &o);
             }
-            if a.nodes {
+            if csv.spatial {
+                let motion = if a.nodes { sim.node_motion() } else { None };
+                csv.row_spatial(t, &o, &sim.spatial_outputs(), motion.as_ref())
+            } else if a.nodes {
                 csv.row_nodes(t, &o, &sim.state().q)
             } else {
                 csv.row(t, &o)

@@ -306,6 +306,70 @@ fn tip(t: &FileTip) -> Result<TipMass, BeamFileError> {
     })
 }
 
+/// A JSON list of numbers, each in the shortest form that parses back to the same f64.
+fn list(x: &[f64]) -> String {
+    let items: Vec<String> = x.iter().map(|v| serde_json::json!(v).to_string()).collect();
+    format!("[{}]", items.join(", "))
+}
+
+/// A matrix as a JSON list of rows, one row a line, indented by `indent`.
+fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>, indent: &str) -> String {
+    let lines: Vec<String> = m
+        .row_iter()
+        .map(|r| format!("{indent}  {}", list(r.transpose().as_slice())))
+        .collect();
+    format!("[\n{}\n{indent}]", lines.join(",\n"))
+}
+
+/// The beam file (JSON) of `beam`, whose pretwist is `twist_deg` (deg, one per key point;
+/// `beam.twist` in radians), the sections as 6x6 `stiffness` and `mass`: [`parse`] reads it
+/// back to the same beam. A shear-rigid section has no stiffness matrix and is refused.
+pub fn to_json(beam: &SpatialBeam, twist_deg: &[f64]) -> Result<String, BeamFileError> {
+    if twist_deg.len() != beam.axis.len() {
+        return Err(error(
+            "twist_deg",
+            "one value per key point of `axis` needed",
+        ));
+    }
+    let axis: Vec<String> = beam.axis.iter().map(|p| list(p.as_slice())).collect();
+    let mut sections = Vec::with_capacity(beam.stations.len());
+    for (i, st) in beam.stations.iter().enumerate() {
+        let c = st.section.stiffness().ok_or_else(|| {
+            error(
+                format!("sections[{i}]"),
+                "shear-rigid: no stiffness matrix to write",
+            )
+        })?;
+        let pad = "      ";
+        sections.push(format!(
+            "    {{\n{pad}\"s\": {},\n{pad}\"stiffness\": {},\n{pad}\"mass\": {}\n    }}",
+            serde_json::json!(st.s),
+            rows(c, pad),
+            rows(st.section.mass(), pad)
+        ));
+    }
+    let tip = match &beam.tip_mass {
+        None => String::new(),
+        Some(t) => format!(
+            "  \"tip_mass\": {{\"mass\": {}, \"inertia\": {}, \"offset\": {}}},\n",
+            serde_json::json!(t.mass),
+            rows(&t.inertia, "  "),
+            list(t.offset.as_slice())
+        ),
+    };
+    let root = match beam.root {
+        Root::Clamped => "clamped",
+        Root::Hub => "hub",
+    };
+    Ok(format!(
+        "{{\n  \"root\": \"{root}\",\n  \"axis\": [\n    {}\n  ],\n  \"twist_deg\": {},\n{tip}  \
+         \"sections\": [\n{}\n  ]\n}}\n",
+        axis.join(",\n    "),
+        list(twist_deg),
+        sections.join(",\n")
+    ))
+}
+
 /// Reads and checks the beam file at `path`.
 pub fn load(path: &Path) -> Result<SpatialBeam, BeamFileError> {
     let text =

@@ -6,7 +6,9 @@
 //! - `element`: the exact static element of the linear Timoshenko beam (flexibility, stiffness,
 //!   shape functions, consistent mass and load).
 //! - `mesh`: key points, twist, stations, element frames, global assembly in the hub frame.
-//! - `beam_file`: the JSON beam file.
+//! - `beam_file`: the JSON beam file (read and written).
+//! - `beamdyn`: a BeamDyn blade (OpenFAST's primary and blade input files) as a beam.
+//! - `openfast_input`: the line reader of OpenFAST input files that `beamdyn` uses.
 //! - `modes`: clamped and hub-free modes with their kinetic-energy shares.
 //! - `rotating`: the modes at a constant hub speed (centrifugal prestress, spin softening).
 //!
@@ -35,9 +37,11 @@
 //! ```
 
 pub mod beam_file;
+pub mod beamdyn;
 pub mod element;
 pub mod mesh;
 pub mod modes;
+pub mod openfast_input;
 pub mod properties;
 pub mod rotating;
 pub mod section;

@@ -121,3 +121,79 @@ fn beam_file_errors_are_reported() {
     let err = fails(&["modes", "--beam", "/nonexistent/beam.json"]);
     assert!(err.contains("/nonexistent/beam.json"), "{err}");
 }
+
+const BEAMDYN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/beamdyn");
+
+/// `import-beamdyn` writes a beam file with full 6x6 sections whose modes (`modes --beam
+/// --json`) are those of the same blade written by hand as a flexarm beam file; the
+/// sections are equal entry by entry (a signed permutation is exact), so the frequencies
+/// agree to the eigen solver's round-off. It lists the damping it ignores.
+#[test]
+fn import_beamdyn_writes_the_hand_written_blade() {
+    let out = tmp("beamdyn_blade.json");
+    let primary = format!("{BEAMDYN}/blade_primary.dat");
+    let report = ok_stdout(&["import-beamdyn", &primary, "--out", out.to_str().unwrap()]);
+    assert!(
+        report.contains("4 key points, 3 stations, root hub"),
+        "{report}"
+    );
+    assert!(report.contains("damp_type = 1"), "{report}");
+    assert!(report.contains("mu = [0.001"), "{report}");
+    let written: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let section = &written["sections"][1];
+    assert_eq!(section["s"], 0.4);
+    for key in ["stiffness", "mass"] {
+        let rows = section[key].as_array().unwrap();
+        assert_eq!(rows.len(), 6);
+        assert!(rows.iter().all(|r| r.as_array().unwrap().len() == 6));
+    }
+    let modes = |beam: &str| json(&["modes", "--beam", beam, "--count", "8", "--json"]);
+    let a = modes(out.to_str().unwrap());
+    let b = modes(&format!("{BEAMDYN}/blade_flexarm.json"));
+    let (fa, fb) = (
+        a["frequency_hz"].as_array().unwrap(),
+        b["frequency_hz"].as_array(),
+    );
+    assert_eq!(fa.len(), 8);
+    // EI_Flp (BeamDyn's bending about y_r) is the smaller: the first mode is flap, out of
+    // the hub plane
+    assert!(
+        a["shares"][0]["flap"].as_f64().unwrap() > 0.9,
+        "{}",
+        a["shares"][0]
+    );
+    for (x, y) in fa.iter().zip(fb.unwrap()) {
+        let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+        assert!((x - y).abs() <= 1e-12 * y, "{x} {y}");
+    }
+}
+
+/// A malformed BeamDyn file is refused with its file and line; nothing is written.
+#[test]
+fn import_beamdyn_errors_name_the_line() {
+    let dir = tmp("beamdyn_bad");
+    std::fs::create_dir_all(&dir).unwrap();
+    let primary = std::fs::read_to_string(format!("{BEAMDYN}/blade_primary.dat")).unwrap();
+    let primary = primary.replace("blade_props.dat", "missing_props.dat");
+    let path = dir.join("primary.dat");
+    std::fs::write(&path, &primary).unwrap();
+    let out = dir.join("out.json");
+    let args = [
+        "import-beamdyn",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let err = fails(&args);
+    assert!(err.contains("missing_props.dat: cannot read"), "{err}");
+    let blade = std::fs::read_to_string(format!("{BEAMDYN}/blade_props.dat")).unwrap();
+    let blade = blade.replacen("  0.4\n", "  0.4 0.5\n", 1);
+    std::fs::write(dir.join("missing_props.dat"), blade).unwrap();
+    let err = fails(&args);
+    assert!(
+        err.contains("missing_props.dat:29: eta of station 2 of 3: 2 numbers, expected 1"),
+        "{err}"
+    );
+    assert!(!out.exists());
+}

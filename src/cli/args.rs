@@ -119,6 +119,17 @@ pub enum Cmd {
         #[arg(long, value_name = "FILE")]
         beam: Option<PathBuf>,
     },
+    /// Convert a BeamDyn blade (OpenFAST: the primary input file and the blade file it names)
+    /// into a spatial beam file for `modes --beam` (docs/beam-file.md, "Importing a BeamDyn
+    /// blade"): the key points joined by straight segments, root "hub", full 6x6 sections in
+    /// flexarm's order and frame. Prints what of BeamDyn's files the beam does not use.
+    ImportBeamdyn {
+        /// BeamDyn's primary input file; its BldFile is read relative to its folder.
+        primary: PathBuf,
+        /// The beam file to write (JSON).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Campbell diagram: the first natural frequencies against a constant hub speed, with
     /// the 1x speed line (centrifugal stiffening and spin softening; Euler-Bernoulli element).
     Campbell {

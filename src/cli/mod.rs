@@ -48,6 +48,7 @@ pub fn main() -> ExitCode {
             json,
             beam: Some(file),
         } => spatial::cmd_modes(file, *hub, *count, *hub_speed, p, *json),
+        Cmd::ImportBeamdyn { primary, out } => spatial::cmd_import_beamdyn(primary, out),
         Cmd::Campbell {
             max_speed,
             count,

@@ -1,15 +1,15 @@
-//! `flexarm modes --beam FILE`: the modes of a spatial beam file, a thin client of
-//! [`crate::physics::spatial`].
+//! `flexarm modes --beam FILE`: the modes of a spatial beam file, and `flexarm import-beamdyn`:
+//! a BeamDyn blade as a beam file; a thin client of [`crate::physics::spatial`].
 
 use super::args::{HubArg, ParamArgs};
 use super::info::mode_count;
 use crate::physics::modes::Hub;
-use crate::physics::spatial::beam_file;
 use crate::physics::spatial::mesh::Mesh;
 use crate::physics::spatial::modes::{GROUPS, modes};
 use crate::physics::spatial::rotating::{
     MAX_ROOT_STRAIN, SpinMatrices, max_hub_speed, modes_at_speed,
 };
+use crate::physics::spatial::{beam_file, beamdyn};
 use std::path::Path;
 
 /// Checks `--hub-speed` `omega` (rad/s) for the spatial beam `mesh`: finite, and within the
@@ -134,4 +134,27 @@ pub fn cmd_modes(
         );
     }
     super::print(&text)
+}
+
+/// Imports the BeamDyn blade of the primary input file `primary` and writes it to `out` as a
+/// beam file; prints what it holds and what of BeamDyn's files the beam does not use.
+pub fn cmd_import_beamdyn(primary: &Path, out: &Path) -> Result<(), String> {
+    let import = beamdyn::import(primary)?;
+    let text = beam_file::to_json(&import.beam, &import.twist_deg)?;
+    std::fs::write(out, text).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let mut report = format!(
+        "wrote {}: {} key points, {} stations, root hub\nnot used by the beam:\n",
+        out.display(),
+        import.beam.axis.len(),
+        import.beam.stations.len()
+    );
+    let mut file = "";
+    for (f, item) in &import.ignored {
+        if f != file {
+            file = f;
+            report += &format!("  {file}:\n");
+        }
+        report += &format!("    {item}\n");
+    }
+    super::print(&report)
 }

@@ -103,8 +103,8 @@ pub struct Import {
     /// Its twist per key point in degrees, which `beam.twist` is in radians (written as
     /// `twist_deg` so that the beam file parses back to the same twist).
     pub twist_deg: Vec<f64>,
-    /// What BeamDyn's files hold that the beam does not use, one item each.
-    pub ignored: Vec<String>,
+    /// What BeamDyn's files hold that the beam does not use: (file, item), one item each.
+    pub ignored: Vec<(String, String)>,
 }
 
 /// Reads the primary input file's text (`file` names it in the errors).
@@ -308,16 +308,21 @@ pub fn convert(
         let section = Section::from_matrices(&c, &m).map_err(|e| refuse("mass", s.lines[2], e))?;
         stations.push(Station { s: s.eta, section });
     }
-    let mut ignored: Vec<String> = p
-        .ignored
-        .iter()
-        .map(|x| format!("{primary_file}: {x}"))
-        .collect();
-    ignored.extend(b.ignored.iter().map(|x| format!("{blade_file}: {x}")));
-    ignored.push(format!(
-        "{primary_file}: the members' cubic splines (flexarm joins the key points with straight \
-         segments)"
-    ));
+    let mut ignored = vec![(
+        primary_file.to_string(),
+        "the members' cubic splines (flexarm joins the key points with straight segments)"
+            .to_string(),
+    )];
+    ignored.extend(
+        p.ignored
+            .iter()
+            .map(|x| (primary_file.to_string(), x.clone())),
+    );
+    ignored.extend(
+        b.ignored
+            .iter()
+            .map(|x| (blade_file.to_string(), x.clone())),
+    );
     Ok(Import {
         beam: SpatialBeam {
             axis,

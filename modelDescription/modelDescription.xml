@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleArm"
-  guid="{986ef3f0-186b-2518-1214-8d7f6b1aed31}"
+  guid="{d1027e39-22c8-6220-7f78-9a6400c1d8b1}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -65,7 +65,9 @@
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
-    <Unit name="m/s2"/>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="FlexibleArm"
-  instantiationToken="{f161ac92-81ed-5d81-0f6d-79477d69d4ee}"
+  instantiationToken="{214826c0-50b1-97dd-fc6c-99d8bb11bffe}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -69,7 +69,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
-    <Unit name="m/s2"/>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>

@@ -168,3 +168,32 @@ fn rotating_steps_do_not_allocate() {
         );
     }
 }
+
+/// The spatial beam (the composite blade, gravity on) steps without allocating, slipping
+/// and stuck, in modal coordinates (N = 16) and with the banded solve (N = 16 with modal
+/// stepping off, N = 40 beyond the modal basis), the outputs read every call.
+#[test]
+fn spatial_steps_do_not_allocate() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/beams/composite.json");
+    let beam = flexarm::physics::spatial::beam_file::load(std::path::Path::new(path)).unwrap();
+    for (p, stuck) in [(slipping(), false), (stuck(), true)] {
+        for (elements, modal) in [(16, true), (16, false), (40, false)] {
+            let p = Params {
+                elements,
+                gravity: 9.81,
+                ..p.clone()
+            };
+            let mut sim = Simulator::with_beam(p, Some(&beam)).unwrap();
+            sim.set_modal_stepping(modal);
+            sim.advance(1e-3, 0.0).unwrap();
+            let n = allocations(|| {
+                for k in 0..200 {
+                    sim.advance(1e-3, 0.01 * (k as f64 * 0.01).sin()).unwrap();
+                    std::hint::black_box((sim.outputs(), sim.spatial_outputs()));
+                }
+            });
+            assert_eq!(sim.outputs().stuck, stuck);
+            assert_eq!(n, 0, "N = {elements}, modal {modal}, stuck {stuck}");
+        }
+    }
+}

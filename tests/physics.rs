@@ -30,6 +30,8 @@ mod validation_rotating;
 mod validation_second_order;
 #[path = "validation_spatial.rs"]
 mod validation_spatial;
+#[path = "validation_spatial_coriolis.rs"]
+mod validation_spatial_coriolis;
 #[path = "validation_spatial_exact.rs"]
 mod validation_spatial_exact;
 #[path = "validation_spatial_rotating.rs"]

@@ -118,6 +118,11 @@ pub enum Cmd {
         /// Coriolis; any element, |Omega| up to a 1 % root strain). Without it, the planar arm.
         #[arg(long, value_name = "FILE")]
         beam: Option<PathBuf>,
+        /// With `--beam` and `--hub-speed`: include the Coriolis coupling (the gyroscopic
+        /// eigenproblem, docs/model.md); `shapes` are each mode's in-phase part. Dense and
+        /// not symmetric: a 12 N x 12 N eigen-decomposition.
+        #[arg(long)]
+        coriolis: bool,
     },
     /// Convert a BeamDyn blade (OpenFAST: the primary input file and the blade file it names)
     /// into a spatial beam file for `modes --beam` (docs/beam-file.md, "Importing a BeamDyn

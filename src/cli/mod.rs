@@ -33,12 +33,18 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.cmd {
         Cmd::Modes {
+            beam: None,
+            coriolis: true,
+            ..
+        } => Err("--coriolis needs a spatial beam (--beam FILE) and --hub-speed".into()),
+        Cmd::Modes {
             hub,
             count,
             hub_speed,
             p,
             json,
             beam: None,
+            coriolis: false,
         } => info::cmd_modes(*hub, *count, *hub_speed, p, *json),
         Cmd::Modes {
             hub,
@@ -47,7 +53,8 @@ pub fn main() -> ExitCode {
             p,
             json,
             beam: Some(file),
-        } => spatial::cmd_modes(file, *hub, *count, *hub_speed, p, *json),
+            coriolis,
+        } => spatial::cmd_modes(file, *hub, *count, *hub_speed, *coriolis, p, *json),
         Cmd::ImportBeamdyn { primary, out } => spatial::cmd_import_beamdyn(primary, out),
         Cmd::Campbell {
             max_speed,

@@ -4,6 +4,7 @@
 use super::args::{HubArg, ParamArgs};
 use super::info::mode_count;
 use crate::physics::modes::Hub;
+use crate::physics::spatial::coriolis::modes_with_coriolis;
 use crate::physics::spatial::mesh::Mesh;
 use crate::physics::spatial::modes::{GROUPS, modes};
 use crate::physics::spatial::rotating::{
@@ -34,15 +35,20 @@ fn check_spatial_hub_speed(mesh: &Mesh, omega: f64) -> Result<(), String> {
 /// or free; the JSON has the keys of the planar `modes --json` (`shapes` holds each mode's
 /// node displacements [x, y, z] of nodes 1..N in the hub frame) and per mode its `shares`.
 /// With `hub_speed` (rad/s), the modes at that constant hub speed (linear centrifugal
-/// prestress and spin softening, no Coriolis) and the key `hub_speed_rad_s`.
+/// prestress and spin softening; with `coriolis` the Coriolis coupling too) and the keys
+/// `hub_speed_rad_s` and `coriolis`.
 pub fn cmd_modes(
     file: &Path,
     hub: HubArg,
     count: i64,
     hub_speed: Option<f64>,
+    coriolis: bool,
     p: &ParamArgs,
     json: bool,
 ) -> Result<(), String> {
+    if coriolis && hub_speed.is_none() {
+        return Err("--coriolis needs --hub-speed".into());
+    }
     let params = p.load(None)?;
     let beam = beam_file::load(file)?;
     let n = params.elements as usize;
@@ -57,7 +63,11 @@ pub fn cmd_modes(
         None => modes(&mesh, params.hub_inertia, hub, count),
         Some(omega) => {
             check_spatial_hub_speed(&mesh, omega)?;
-            modes_at_speed(&mesh, params.hub_inertia, hub, omega, count)
+            if coriolis {
+                modes_with_coriolis(&mesh, params.hub_inertia, hub, omega, count)
+            } else {
+                modes_at_speed(&mesh, params.hub_inertia, hub, omega, count)
+            }
         }
     }
     .map_err(|e| e.to_string())?;
@@ -100,6 +110,7 @@ pub fn cmd_modes(
         });
         if let Some(omega) = hub_speed {
             v["hub_speed_rad_s"] = serde_json::json!(omega);
+            v["coriolis"] = serde_json::json!(coriolis);
         }
         if hub == Hub::Free {
             v["hub_angle"] = serde_json::json!(md.hub_angle);

@@ -141,13 +141,26 @@ impl Element {
     /// `int_0^l N^T D(x) N dx` of a symmetric 6x6 density `D(x)` on (u, theta) at `x` (m),
     /// symmetrised: exact for D of degree <= 1 (N is cubic in u).
     pub fn integrate_on_shapes(&self, density: impl Fn(f64) -> Matrix6<f64>) -> Matrix12 {
+        let m = self.integrate(density);
+        (m + m.transpose()) * 0.5
+    }
+
+    /// `int_0^l N^T D(x) N dx` by four Gauss points, as it comes.
+    fn integrate(&self, density: impl Fn(f64) -> Matrix6<f64>) -> Matrix12 {
         let mut m = Matrix12::zeros();
         for (xi, w) in GAUSS4 {
             let x = xi * self.length;
             let n = self.shape(x);
             m += n.transpose() * density(x) * n * (w * self.length);
         }
-        (m + m.transpose()) * 0.5
+        m
+    }
+
+    /// `int_0^l N^T D(x) N dx` of a skew-symmetric 6x6 density `D(x)` (the Coriolis
+    /// coupling), skew-symmetrised: exact for D of degree <= 1.
+    pub fn integrate_skew_on_shapes(&self, density: impl Fn(f64) -> Matrix6<f64>) -> Matrix12 {
+        let m = self.integrate(density);
+        (m - m.transpose()) * 0.5
     }
 
     /// The slopes (u2', u3', theta1') at `x` (m) from the DOFs: the transverse slopes of the

@@ -12,7 +12,8 @@
 //! - [`floating`]: the beam on the hub as the simulator's model (hub row, tip axes, output
 //!   functionals, gravity sag) and the clamped modes the tip impact excites.
 //! - `modes`: clamped and hub-free modes with their kinetic-energy shares.
-//! - `rotating`: the modes at a constant hub speed (centrifugal prestress, spin softening).
+//! - `rotating`: the modes at a constant hub speed (centrifugal prestress, spin softening);
+//!   [`coriolis`]: the same with the Coriolis coupling (the gyroscopic eigenproblem).
 //!
 //! Built for the steps that follow: the simulator integration (one simulator, two beams) takes
 //! the assembled matrices and the hub coupling vector of the modes; the rotational effects
@@ -40,6 +41,7 @@
 
 pub mod beam_file;
 pub mod beamdyn;
+pub mod coriolis;
 pub mod element;
 pub mod floating;
 pub mod mesh;

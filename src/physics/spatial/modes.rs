@@ -112,7 +112,7 @@ pub struct SpatialModes {
 }
 
 /// The assembled kinetic-energy matrices of the four groups (they sum to the mass matrix).
-fn group_masses(mesh: &Mesh) -> [DMatrix<f64>; 4] {
+pub(super) fn group_masses(mesh: &Mesh) -> [DMatrix<f64>; 4] {
     let split12 = |m: &Matrix12, g: usize| {
         Matrix12::from_fn(|i, j| {
             m[(i, j)] * (f64::from(group(i) == g) + f64::from(group(j) == g)) / 2.0
@@ -125,6 +125,20 @@ fn group_masses(mesh: &Mesh) -> [DMatrix<f64>; 4] {
         })
     };
     std::array::from_fn(|g| mesh.assemble(|e| split12(&e.element.mass(), g), &split6(g)))
+}
+
+/// Whether the modes of `mesh` with `hub` can be computed: a hub for the hub-free modes, at
+/// most [`MAX_ELEMENTS`] elements.
+pub(super) fn check_mesh(mesh: &Mesh, hub: Hub) -> Result<(), SpatialModesError> {
+    if hub == Hub::Free && mesh.root == Root::Clamped {
+        return Err(SpatialModesError::NoHub);
+    }
+    if mesh.elements.len() > MAX_ELEMENTS {
+        return Err(SpatialModesError::TooLarge {
+            elements: mesh.elements.len(),
+        });
+    }
+    Ok(())
 }
 
 /// The first `count` modes of `mesh` with the hub held (`Hub::Clamped`) or free (J_H =
@@ -147,14 +161,7 @@ pub fn modes_with_stiffness(
     hub: Hub,
     count: usize,
 ) -> Result<SpatialModes, SpatialModesError> {
-    if hub == Hub::Free && mesh.root == Root::Clamped {
-        return Err(SpatialModesError::NoHub);
-    }
-    if mesh.elements.len() > MAX_ELEMENTS {
-        return Err(SpatialModesError::TooLarge {
-            elements: mesh.elements.len(),
-        });
-    }
+    check_mesh(mesh, hub)?;
     let n = mesh.dofs();
     let nf = n - 6;
     let m_all = mesh.mass();

@@ -61,6 +61,29 @@ pub fn centrifugal_density(
     out
 }
 
+/// The Coriolis density `G_s` (kg/m, kg, kg m) of a rigid body or a section with mass `m`,
+/// mass centre `c` and second moment of mass `q` about its reference point, for the hub axis
+/// `z` (all in one frame): with the material points `r_p = u + theta x rho = B (u, theta)`,
+/// `B = [I, -[rho]x]`, the kinetic energy's cross term `int r_p' . (Omega z x r_p) dm` gives
+/// `2 Omega int B^T [z]x B dm` on the rates, `G_s = [[m Z, -Z [m c]x], [[m c]x Z, [q z]x]]`,
+/// `Z = [z]x`; skew-symmetric.
+pub fn coriolis_density(
+    m: f64,
+    c: &Vector3<f64>,
+    q: &Matrix3<f64>,
+    z: &Vector3<f64>,
+) -> Matrix6<f64> {
+    let zx = z.cross_matrix();
+    let sx = (c * m).cross_matrix();
+    let mut out = Matrix6::zeros();
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&(zx * m));
+    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-zx * sx));
+    out.fixed_view_mut::<3, 3>(3, 0).copy_from(&(sx * zx));
+    out.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(q * z).cross_matrix());
+    out
+}
+
 /// Mass m (kg/m), mass centre c (m) and second moment of mass Q about the reference axis
 /// (kg m) of a section from its 6x6 mass matrix, taken as a lamina: the rotary block
 /// `J = int [rho]x^T [rho]x dm` gives `Q22 = J33`, `Q33 = J22`, `Q23 = -J23`, the rest 0.
@@ -88,6 +111,9 @@ pub struct SpinMatrices {
     pub centrifugal: DMatrix<f64>,
     /// The axial force per unit Omega^2 at the root (kg m): F1(0) / Omega^2.
     pub root_axial: f64,
+    /// The Coriolis matrix G per unit Omega (skew-symmetric; kg, kg m, kg m^2): the equations
+    /// of motion carry `2 Omega G q'` ([`coriolis_density`]).
+    pub coriolis: DMatrix<f64>,
 }
 
 /// The section's own centrifugal moment per length and per unit Omega^2 about its
@@ -224,10 +250,30 @@ impl SpinMatrices {
         };
         let centrifugal = mesh.assemble_by_index(|e| parts[e].1, &tip);
         let root_axial = axial_force(mesh, &outboard, 0, 0.0);
+        let tip_coriolis = match &mesh.tip_mass {
+            Some(t) => {
+                let q = Matrix3::identity() * (t.inertia.trace() / 2.0) - t.inertia
+                    + t.offset * t.offset.transpose() * t.mass;
+                let z = mesh.tip_frame.transpose() * Vector3::z();
+                coriolis_density(t.mass, &t.offset, &q, &z)
+            }
+            None => Matrix6::zeros(),
+        };
+        let coriolis = mesh.assemble_by_index(
+            |e| {
+                let el = &mesh.elements[e];
+                let (m, c, q) = lamina(el.section.mass());
+                let z = el.frame.transpose() * Vector3::z();
+                el.element
+                    .integrate_skew_on_shapes(|_| coriolis_density(m, &c, &q, &z))
+            },
+            &tip_coriolis,
+        );
         Self {
             geometric,
             centrifugal,
             root_axial,
+            coriolis,
         }
     }
 

@@ -145,8 +145,10 @@ def test_richardson_rederived_and_converging(speed, variant):
         assert err + 2 * np.max(rounding[:, k]) == pytest.approx(e["error_hz"][k], rel=1e-12)
         # upper bounds converging from above until rounding (finest mesh) takes over
         assert np.all(np.diff(meshes[:4, k]) <= 0), meshes[:, k]
-        assert e["error_hz"][k] <= 1e-7 * lim
-        if meshes[0, k] - meshes[3, k] > 1e-6 * lim:  # far from rounding: the elements' order 4
+        assert e["error_hz"][k] <= 2e-6 * lim  # the accuracy this reference claims
+        # the elements' order 4 where the primary triple's last change (N = 40 -> 80) is
+        # well above the rounding there (~1e-8 relative; not so for the first mode)
+        if meshes[2, k] - meshes[3, k] > 1e-7 * lim:
             assert 3.5 <= e["observed_order"][k] <= 4.5
     assert e["classes"] and len(e["frequency_hz"]) == DATA["case"]["modes"]
 

@@ -121,6 +121,55 @@ def test_tangent_definite_and_mass_symmetric_at_speed():
     assert np.max(np.abs(g)) <= 1e-9 * np.max(np.abs(load))
 
 
+def statics(mesh, xnodes, omega):
+    """Force and moment resultants (hub frame) at each strain Gauss point from the
+    centrifugal load rho A Omega^2 P x of the part beyond it (6-point Gauss on each piece,
+    x interpolated from xnodes): n(s) = int_s^L f, m(s) = int_s^L (x' - x(s)) x f."""
+    t6, w6 = np.polynomial.legendre.leggauss(6)
+    out_n = np.zeros((len(mesh.conn), 2, 3))
+    out_m = np.zeros_like(out_n)
+
+    def piece(e, a, b):
+        n, _ = gb.shape((a + b) / 2 + (b - a) / 2 * t6)
+        return n @ xnodes[mesh.conn[e]], w6 * (b - a) / 2 * mesh.length[e] / 2
+
+    for e in range(len(mesh.conn)):
+        for g, xg in enumerate(gb.G2[0]):
+            xs = (gb.shape(np.array([xg]))[0] @ xnodes[mesh.conn[e]])[0]
+            for x, w in [piece(e, xg, 1.0)] + [piece(k, -1.0, 1.0) for k in range(e + 1, len(mesh.conn))]:
+                f = st.SEC.rho_a * omega**2 * x * np.array([1.0, 1.0, 0.0])
+                out_n[e, g] += w @ f
+                out_m[e, g] += w @ np.cross(x - xs, f)
+    return out_n, out_m
+
+
+def test_linear_stresses_are_the_statics():
+    """The linear solution's Gauss-point resultants (the input of K_G) equal the exact
+    section forces and moments of the load at the undeformed positions, to rounding."""
+    mesh = st.swept_mesh(10)
+    ql = st.linear_static(mesh, st.SEC, 50.0)
+    nmat, mmat = gb.linear_stresses(mesh, st.SEC, ql)
+    ns, ms = statics(mesh, mesh.x, 50.0)
+    lam = mesh.frame[:, None]
+    assert np.max(np.abs(gb.mv(lam, nmat) - ns)) <= 1e-10 * np.max(np.abs(ns))
+    assert np.max(np.abs(gb.mv(lam, mmat) - ms)) <= 1e-10 * np.max(np.abs(ms))
+
+
+def test_steady_state_force_balance_converges():
+    """The nonlinear steady state's force resultants R Lambda0 N against the statics of
+    the deformed configuration: the misfit falls with the mesh (order ~3 measured)."""
+    misfit = []
+    for n in (10, 20):
+        mesh = st.swept_mesh(n)
+        q, _ = st.steady_state(mesh, st.SEC, 50.0)
+        nmat, _ = gb.stresses(mesh, st.SEC, q)
+        _, pe = gb._gather(mesh, q)
+        r, _, _ = gb.rot_ops(np.einsum("gi,eij->egj", gb.shape(gb.G2[0])[0], pe))
+        ns, _ = statics(mesh, mesh.x + q.reshape(-1, 6)[:, :3], 50.0)
+        misfit.append(np.max(np.abs(gb.mv(r, gb.mv(mesh.frame[:, None], nmat)) - ns)) / np.max(np.abs(ns)))
+    assert misfit[0] < 1e-6 and misfit[1] < misfit[0] / 4, misfit
+
+
 def test_section_constants():
     beta = gb.saint_venant_beta(4.0)
     assert beta == pytest.approx(0.2808, abs=5e-5)  # tabulated 0.281 for b/h = 4

@@ -9,8 +9,9 @@ use flexarm::physics::beam::{BeamModel, RotationalMatrices};
 use flexarm::physics::modes::{Hub, modes_at_speed};
 use flexarm::physics::params::Params;
 use flexarm::physics::spatial::mesh::{Mesh, Root, SpatialBeam, TipMass};
+use flexarm::physics::spatial::modes::modes_with_stiffness;
 use flexarm::physics::spatial::properties::{MassProperties, StiffnessProperties};
-use flexarm::physics::spatial::rotating::modes_at_speed as spatial_at_speed;
+use flexarm::physics::spatial::rotating::{SpinMatrices, modes_at_speed as spatial_at_speed};
 use flexarm::physics::spatial::section::Section;
 use nalgebra::{Matrix3, Vector3};
 use std::path::Path;
@@ -211,4 +212,91 @@ fn a_compressed_beam_diverges_at_speed() {
             hub_speed: 20.0
         }
     );
+}
+
+/// A beam with a swept tip (tests/reference/swept_tip.json, an independent geometrically
+/// exact Timoshenko model by a helper who had not seen this code): 0.8 m radial, then 0.2 m
+/// swept back by 30 deg in the hub plane, an aluminium strip 40 x 10 mm, hub held, at 0 to 50
+/// rad/s. The reference's `linearised` variant is this model's physics (the centrifugal load
+/// at the undeformed positions, the geometric stiffness of the linear solution's forces and
+/// moments, spin softening and the propeller term, no Coriolis) but for the trapeze effect,
+/// which a beam of rigid sections lacks; its `nonlinear` variant (about the deflected steady
+/// state) differs by up to 0.17 Hz at 50 rad/s, beyond any linear model.
+///
+/// Without the trapeze term every mode agrees within the h^2 Richardson bound of N = 32 / 64
+/// (1.5 |f_32 - f_64| / 3, as for the exact cantilevers), the reference's error estimate and
+/// the term this model leaves out, the axial force on the axial gradient, of relative size
+/// F1 / EA (at most rho A Omega^2 L^2 / (2 EA)) of the change with speed. With it, the modes
+/// that twist are stiffer, by at most the trapeze stiffness against the torsional one,
+/// F1 (I_p / A) / GJ, of the frequency (first order: half that).
+#[test]
+fn a_swept_tip_at_speed_matches_the_independent_linearised_model() {
+    let reference = reference("swept_tip.json");
+    let text = r#"{"axis": AXIS,
+        "sections": [{"s": 0, "EA": 2.8e7, "GA2": 8666666.666666668, "GA3": 8666666.666666668,
+                      "GJ": 292.04547664025, "EI2": 233.33333333333337, "EI3": 3733.333333333334,
+                      "mass_per_length": 1.08, "mass_moment_2": 9.000000000000002e-06,
+                      "mass_moment_3": 0.00014400000000000003}],
+        "root": "clamped"}"#;
+    let text = text.replace("AXIS", &reference["case"]["points_m"].to_string());
+    let beam = flexarm::physics::spatial::beam_file::parse(&text).unwrap();
+    let (rho_a, ea, gj, polar) = (1.08, 2.8e7, 292.04547664025, (9e-6 + 1.44e-4) / 1.08);
+    let hz = |n: usize, omega: f64, trapeze: bool, count: usize| -> Vec<f64> {
+        let mesh = Mesh::new(&beam, n).unwrap();
+        let k = SpinMatrices::with_trapeze(&mesh, trapeze).stiffness_at_speed(&mesh, omega);
+        let md = modes_with_stiffness(&mesh, &k, 0.0, Hub::Clamped, count).unwrap();
+        md.omega
+            .iter()
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect()
+    };
+    let rest: Vec<f64> = reference["speeds"]["0"]["linearised"]["frequency_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    for (speed, case) in reference["speeds"].as_object().unwrap() {
+        let omega: f64 = speed.parse().unwrap();
+        let list = |key: &str| -> Vec<f64> {
+            case["linearised"][key]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        };
+        let (want, error) = (list("frequency_hz"), list("error_hz"));
+        // the root axial force is at most rho A Omega^2 L^2 / 2, L = 1 m of arc
+        let f1 = rho_a * omega * omega * 1.0f64.powi(2) / 2.0;
+        let coarse = hz(32, omega, false, want.len());
+        let fine = hz(64, omega, false, want.len());
+        let with = hz(64, omega, true, want.len());
+        for k in 0..want.len() {
+            let bound = 1.5 * (coarse[k] - fine[k]).abs() / 3.0
+                + error[k]
+                + f1 / ea * (want[k] - rest[k]).abs();
+            let trapeze = with[k] - fine[k];
+            println!(
+                "Omega {omega}: mode {}: {:.5} Hz against {:.5} ({:+.2e}, bound {bound:.1e}); \
+                 trapeze {trapeze:+.2e} Hz",
+                k + 1,
+                fine[k],
+                want[k],
+                fine[k] - want[k]
+            );
+            assert!(
+                (fine[k] - want[k]).abs() <= bound,
+                "Omega {omega} mode {}: {} against {}",
+                k + 1,
+                fine[k],
+                want[k]
+            );
+            assert!(
+                trapeze >= -1e-9 * with[k] && trapeze <= f1 * polar / gj * with[k],
+                "Omega {omega} mode {}: trapeze {trapeze}",
+                k + 1
+            );
+        }
+    }
 }

@@ -189,11 +189,13 @@ fn axial_force(mesh: &Mesh, outboard: &[(Vector3<f64>, Vector3<f64>)], e: usize,
     e1.dot(&section_forces(mesh, outboard, e, x).0)
 }
 
-/// The element's geometric and centrifugal matrices per unit Omega^2 in its frame.
+/// The element's geometric and centrifugal matrices per unit Omega^2 in its frame (the
+/// trapeze term on the rate of twist if `trapeze`).
 fn element_spin(
     mesh: &Mesh,
     outboard: &[(Vector3<f64>, Vector3<f64>)],
     e: usize,
+    trapeze: bool,
 ) -> (Matrix12, Matrix12) {
     let el = &mesh.elements[e];
     let element: &Element = &el.element;
@@ -207,7 +209,11 @@ fn element_spin(
         c[1],
         -c[2],
         c[1],
-        if m > 0.0 { q.trace() / m } else { 0.0 },
+        if trapeze && m > 0.0 {
+            q.trace() / m
+        } else {
+            0.0
+        },
     );
     let r_t = el.frame.transpose();
     let mut g = element.geometric_stiffness(|x| axial_force(mesh, outboard, e, x), &w);
@@ -228,9 +234,18 @@ fn element_spin(
 impl SpinMatrices {
     /// K_G and C of `mesh` per unit Omega^2, assembled over every node.
     pub fn new(mesh: &Mesh) -> Self {
+        Self::with_trapeze(mesh, true)
+    }
+
+    /// [`SpinMatrices::new`] with (`trapeze` true, the model's) or without the trapeze
+    /// effect, the axial force on the rate of twist through the section's polar second moment
+    /// `F1 (tr Q / m) theta1'^2 / 2`: a geometrically exact beam of rigid sections (the
+    /// Reissner-Simo beam of BeamDyn and GXBeam) does not have it, which makes the two
+    /// comparable.
+    pub fn with_trapeze(mesh: &Mesh, trapeze: bool) -> Self {
         let outboard = outboard_forces(mesh);
         let parts: Vec<(Matrix12, Matrix12)> = (0..mesh.elements.len())
-            .map(|e| element_spin(mesh, &outboard, e))
+            .map(|e| element_spin(mesh, &outboard, e, trapeze))
             .collect();
         let geometric = mesh.assemble_by_index(|e| parts[e].0, &Matrix6::zeros());
         let tip = match &mesh.tip_mass {

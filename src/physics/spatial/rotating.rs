@@ -24,8 +24,9 @@
 //!   softening: the mass restricted to motion perpendicular to z), H from the second-order
 //!   rotation `1/2 theta x (theta x rho)` against the load (the propeller moment):
 //!   `H = m [sym(P r c^T) - (P r . c) I] + sym(P Q) - tr(P Q) I`.
-//! - The Coriolis matrix 2 Omega G is left out: the modes are the real ones of
-//!   `(K + Omega^2 (K_G - C)) phi = omega^2 M phi`, solved by [`super::modes`].
+//! - The Coriolis matrix G ([`coriolis_density`], [`SpinMatrices::coriolis`]) is left out
+//!   here: the modes are the real ones of `(K + Omega^2 (K_G - C)) phi = omega^2 M phi`,
+//!   solved by [`super::modes`]; [`super::coriolis`] solves them with it.
 
 use super::element::{Element, Matrix12};
 use super::mesh::Mesh;

@@ -267,3 +267,83 @@ fn import_beamdyn_errors_name_the_line() {
     );
     assert!(!out.exists());
 }
+
+/// `campbell --beam`: the Table I file's lag frequencies at every speed are the planar
+/// Campbell diagram's (the modes at speed agree to 1e-9, tests/validation_spatial_rotating.rs),
+/// its flap modes come in between; `--coriolis` adds the gyroscopic modes (`modes --json`
+/// says so), and needs a beam.
+#[test]
+fn campbell_and_coriolis_of_a_beam_file() {
+    let (planar, spatial) = (tmp("campbell_planar.csv"), tmp("campbell_spatial.csv"));
+    ok_stdout(&[
+        "campbell",
+        "--max-speed",
+        "60",
+        "--points",
+        "5",
+        "--out",
+        planar.to_str().unwrap(),
+    ]);
+    ok_stdout(&[
+        "campbell",
+        "--beam",
+        TABLE1,
+        "--max-speed",
+        "60",
+        "--points",
+        "5",
+        "--count",
+        "8",
+        "--out",
+        spatial.to_str().unwrap(),
+    ]);
+    let ((_, a), (h, b)) = (read_csv(&planar), read_csv(&spatial));
+    assert_eq!(h.len(), 9);
+    for (x, y) in a.iter().zip(&b) {
+        // each planar (lag) frequency is one of the spatial ones, the others flap and torsion
+        for w in &x[1..] {
+            assert!(
+                y[1..].iter().any(|v| (v - w).abs() <= 1e-9 * w),
+                "speed {}: {w} not in {y:?}",
+                x[0]
+            );
+        }
+    }
+    let v = json(&[
+        "modes",
+        "--beam",
+        TABLE1,
+        "--hub-speed",
+        "30",
+        "--coriolis",
+        "--count",
+        "3",
+        "--json",
+    ]);
+    assert_eq!(v["coriolis"], true);
+    assert_eq!(v["frequency_hz"].as_array().unwrap().len(), 3);
+    let err = fails(&[
+        "campbell",
+        "--coriolis",
+        "--max-speed",
+        "10",
+        "--out",
+        spatial.to_str().unwrap(),
+    ]);
+    assert!(err.contains("--coriolis needs a spatial beam"), "{err}");
+    let err = fails(&["modes", "--beam", TABLE1, "--coriolis"]);
+    assert!(err.contains("--coriolis needs --hub-speed"), "{err}");
+    let err = fails(&[
+        "campbell",
+        "--beam",
+        TABLE1,
+        "--max-speed",
+        "1e4",
+        "--out",
+        spatial.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("--max-speed 10000 is out of range for this beam"),
+        "{err}"
+    );
+}

@@ -162,6 +162,14 @@ pub enum Cmd {
         /// where the curves cross the 1x line.
         #[arg(long)]
         plot: Option<PathBuf>,
+        /// Spatial beam file (JSON, docs/beam-file.md): its modes at speed (linear
+        /// centrifugal prestress, spin softening), with N = `elements` elements; --max-speed
+        /// up to a 1 % root strain of that beam.
+        #[arg(long, value_name = "FILE")]
+        beam: Option<PathBuf>,
+        /// With `--beam`: include the Coriolis coupling (the gyroscopic modes).
+        #[arg(long)]
+        coriolis: bool,
         #[command(flatten)]
         force: ForceArg,
     },

@@ -1,12 +1,18 @@
 //! `flexarm campbell`: the first natural frequencies against a constant hub speed, with the
-//! 1x speed line (the Campbell diagram), from the modes at speed of the physics layer.
+//! 1x speed line (the Campbell diagram), from the modes at speed of the physics layer: the
+//! planar arm's, or with `--beam` a spatial beam's (with `--coriolis` the gyroscopic ones).
 
 use super::args::{HubArg, ParamArgs, check_hub_speed};
 use super::info::mode_count;
 use super::limits::Size;
 use super::plot::{self, Curve, Panel};
+use super::spatial::check_spatial_hub_speed;
 use crate::physics::beam::{BeamModel, RotationalMatrices};
 use crate::physics::modes::{Hub, modes_at_speed};
+use crate::physics::spatial::beam_file;
+use crate::physics::spatial::coriolis::modes_with_coriolis;
+use crate::physics::spatial::mesh::Mesh;
+use crate::physics::spatial::rotating::modes_at_speed as spatial_at_speed;
 use std::io::Write;
 use std::path::Path;
 
@@ -24,6 +30,10 @@ pub struct CampbellArgs<'a> {
     pub out: &'a Path,
     /// Optional plot (.png or .svg).
     pub plot: Option<&'a Path>,
+    /// A spatial beam file (None: the planar arm).
+    pub beam: Option<&'a Path>,
+    /// With `beam`: the Coriolis coupling.
+    pub coriolis: bool,
     /// Beyond [`super::limits::MAX_ROWS`] speeds.
     pub force: bool,
 }
@@ -34,22 +44,18 @@ pub fn cmd_campbell(a: &CampbellArgs, p: &ParamArgs) -> Result<(), String> {
     if a.points < 2 {
         return Err(format!("--points must be >= 2, got {}", a.points));
     }
+    if a.coriolis && a.beam.is_none() {
+        return Err("--coriolis needs a spatial beam (--beam FILE)".into());
+    }
     let params = p.load(None)?;
-    check_hub_speed("--max-speed", a.max_speed, &params, true)?;
     Size {
         rows: a.points as u64,
         steps: 0,
     }
     .check(&format!("campbell --points {}", a.points), a.force)?;
-    let model = BeamModel::new(&params);
-    let count = mode_count(a.count, model.nb(), params.elements)?;
     if let Some(path) = a.plot {
         plot::check_path(path)?;
     }
-    let rotational = RotationalMatrices::new(&params, &model).ok_or(
-        "campbell: the rotational terms are derived for the Euler-Bernoulli element only \
-         (shear_deformation is on)",
-    )?;
     let hub = match a.hub {
         HubArg::Clamped => Hub::Clamped,
         HubArg::Free => Hub::Free,
@@ -58,13 +64,35 @@ pub fn cmd_campbell(a: &CampbellArgs, p: &ParamArgs) -> Result<(), String> {
     let speeds: Vec<f64> = (0..n)
         .map(|i| a.max_speed * i as f64 / (n - 1) as f64)
         .collect();
-    let mut omega = vec![Vec::with_capacity(n); count];
-    for &s in &speeds {
-        let md = modes_at_speed(&model, &rotational, hub, s, count)?;
-        for (k, w) in md.omega.iter().enumerate() {
-            omega[k].push(*w);
+    let omega = match a.beam {
+        None => {
+            check_hub_speed("--max-speed", a.max_speed, &params, true)?;
+            let model = BeamModel::new(&params);
+            let count = mode_count(a.count, model.nb(), params.elements)?;
+            let rotational = RotationalMatrices::new(&params, &model).ok_or(
+                "campbell: the rotational terms are derived for the Euler-Bernoulli element \
+                 only (shear_deformation is on)",
+            )?;
+            frequencies(&speeds, count, |s| {
+                Ok(modes_at_speed(&model, &rotational, hub, s, count)?.omega)
+            })?
         }
-    }
+        Some(file) => {
+            let beam = beam_file::load(file)?;
+            let mesh = Mesh::new(&beam, params.elements as usize)
+                .map_err(|e| format!("{}: {e}", file.display()))?;
+            check_spatial_hub_speed(&mesh, a.max_speed, "--max-speed")?;
+            let count = mode_count(a.count, 6 * params.elements as usize, params.elements)?;
+            frequencies(&speeds, count, |s| {
+                let md = if a.coriolis {
+                    modes_with_coriolis(&mesh, params.hub_inertia, hub, s, count)
+                } else {
+                    spatial_at_speed(&mesh, params.hub_inertia, hub, s, count)
+                };
+                Ok(md.map_err(|e| e.to_string())?.omega)
+            })?
+        }
+    };
     write_csv(a.out, &speeds, &omega)?;
     eprintln!("wrote {} speeds to {}", n, a.out.display());
     if let Some(path) = a.plot {
@@ -72,6 +100,30 @@ pub fn cmd_campbell(a: &CampbellArgs, p: &ParamArgs) -> Result<(), String> {
         eprintln!("wrote {}", path.display());
     }
     Ok(())
+}
+
+/// The first `count` frequencies (rad/s) at each of `speeds` from `at(speed)`, by mode; an
+/// error if a speed has fewer (a beam with massless DOFs).
+fn frequencies(
+    speeds: &[f64],
+    count: usize,
+    mut at: impl FnMut(f64) -> Result<Vec<f64>, String>,
+) -> Result<Vec<Vec<f64>>, String> {
+    let mut omega = vec![Vec::with_capacity(speeds.len()); count];
+    for &s in speeds {
+        let w = at(s)?;
+        if w.len() < count {
+            return Err(format!(
+                "campbell: {} finite modes at {s} rad/s, {count} asked for (the other DOFs carry \
+                 no mass): lower --count",
+                w.len()
+            ));
+        }
+        for (k, x) in w.iter().take(count).enumerate() {
+            omega[k].push(*x);
+        }
+    }
+    Ok(omega)
 }
 
 /// The frequencies and the 1x speed line against the speed. When the highest frequency is

@@ -64,6 +64,8 @@ pub fn main() -> ExitCode {
             p,
             out,
             plot,
+            beam,
+            coriolis,
             force,
         } => campbell::cmd_campbell(
             &campbell::CampbellArgs {
@@ -73,6 +75,8 @@ pub fn main() -> ExitCode {
                 hub: *hub,
                 out,
                 plot: plot.as_deref(),
+                beam: beam.as_deref(),
+                coriolis: *coriolis,
                 force: force.force,
             },
             p,

@@ -13,16 +13,16 @@ use crate::physics::spatial::rotating::{
 use crate::physics::spatial::{beam_file, beamdyn};
 use std::path::Path;
 
-/// Checks `--hub-speed` `omega` (rad/s) for the spatial beam `mesh`: finite, and within the
-/// speed at which the centrifugal axial force strains the root section by 1 %.
-fn check_spatial_hub_speed(mesh: &Mesh, omega: f64) -> Result<(), String> {
+/// Checks the hub speed `omega` (rad/s) of option `name` for the spatial beam `mesh`: finite,
+/// and within the speed at which the centrifugal axial force strains the root section by 1 %.
+pub(super) fn check_spatial_hub_speed(mesh: &Mesh, omega: f64, name: &str) -> Result<(), String> {
     if !omega.is_finite() {
-        return Err(format!("--hub-speed must be finite, got {omega}"));
+        return Err(format!("{name} must be finite, got {omega}"));
     }
     let max = max_hub_speed(mesh, &SpinMatrices::new(mesh));
     if omega.abs() > max {
         return Err(format!(
-            "--hub-speed {omega} is out of range for this beam: allowed |OMEGA| <= {max:.4e} \
+            "{name} {omega} is out of range for this beam: allowed |OMEGA| <= {max:.4e} \
              rad/s, the speed at which the centrifugal axial force strains the root section by \
              {} % (the prestress is linear)",
             MAX_ROOT_STRAIN * 100.0
@@ -62,7 +62,7 @@ pub fn cmd_modes(
     let md = match hub_speed {
         None => modes(&mesh, params.hub_inertia, hub, count),
         Some(omega) => {
-            check_spatial_hub_speed(&mesh, omega)?;
+            check_spatial_hub_speed(&mesh, omega, "--hub-speed")?;
             if coriolis {
                 modes_with_coriolis(&mesh, params.hub_inertia, hub, omega, count)
             } else {

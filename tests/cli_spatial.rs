@@ -347,3 +347,35 @@ fn campbell_and_coriolis_of_a_beam_file() {
         "{err}"
     );
 }
+
+/// `sweep --beam` with the Table I file: every column within 1e-9 of its scale of the planar
+/// sweep (the bound of tests/validation_spatial_sim.rs), each run a spatial simulation.
+#[test]
+fn sweep_a_beam_file() {
+    let (planar, spatial) = (tmp("sweep_planar.csv"), tmp("sweep_spatial.csv"));
+    let run = |out: &std::path::PathBuf, beam: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            "--v0=-2.5:-1:3",
+            "--stop-time",
+            "0.2",
+            "--jobs",
+            "1",
+        ];
+        args.extend_from_slice(beam);
+        args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+        ok_stdout(&args);
+    };
+    run(&planar, &[]);
+    run(&spatial, &["--beam", TABLE1]);
+    let ((ha, a), (hb, b)) = (read_csv(&planar), read_csv(&spatial));
+    assert_eq!(ha, hb);
+    for c in 0..ha.len() {
+        let scale = a.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+        for (x, y) in a.iter().zip(&b) {
+            // a column without an event (NaN) has none in either
+            let same = (x[c].is_nan() && y[c].is_nan()) || (x[c] - y[c]).abs() <= 1e-9 * scale;
+            assert!(same, "{}: {} {}", ha[c], x[c], y[c]);
+        }
+    }
+}

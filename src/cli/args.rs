@@ -256,6 +256,11 @@ pub enum Cmd {
         /// Plot of every column against v0 (.png or .svg).
         #[arg(long)]
         plot: Option<PathBuf>,
+        /// Spatial beam file (JSON, docs/beam-file.md, root "hub"): sweep that beam; the
+        /// columns are the planar ones (tip_deflection the lag deflection, root_moment the
+        /// lag moment).
+        #[arg(long, value_name = "FILE")]
+        beam: Option<PathBuf>,
         #[command(flatten)]
         force: ForceArg,
         /// Print the column declarations as JSON (name, unit, how each is computed) and exit;

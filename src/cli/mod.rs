@@ -116,6 +116,7 @@ pub fn main() -> ExitCode {
             p,
             out,
             plot,
+            beam,
             force,
             columns: false,
         } => sweep::cmd_sweep(
@@ -126,6 +127,7 @@ pub fn main() -> ExitCode {
                 jobs: *jobs,
                 out: out.as_deref().expect("clap requires --out"),
                 plot: plot.as_deref(),
+                beam: beam.as_deref(),
                 force: force.force,
             },
             p,

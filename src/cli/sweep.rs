@@ -15,6 +15,8 @@ use crate::fmi::variables::{self, Access, VarType, Variable};
 use crate::physics::friction::TransitionKind;
 use crate::physics::params::{Params, bound};
 use crate::physics::simulator::{Derived, Outputs, Simulator};
+use crate::physics::spatial::beam_file;
+use crate::physics::spatial::mesh::SpatialBeam;
 use std::path::Path;
 
 /// How a sweep column is computed from one run.
@@ -252,11 +254,18 @@ fn derived_getter(v: &Variable) -> fn(&Derived) -> f64 {
     }
 }
 
-/// Simulates one impact velocity and summarises it; an error is the row's status.
-pub fn run_case(params: &Params, v0: f64, stop_time: f64, interval: f64) -> SweepRow {
+/// Simulates one impact velocity (of the spatial `beam`, or the planar arm for None) and
+/// summarises it; an error is the row's status.
+pub fn run_case(
+    params: &Params,
+    beam: Option<&SpatialBeam>,
+    v0: f64,
+    stop_time: f64,
+    interval: f64,
+) -> SweepRow {
     let mut values = vec![f64::NAN; COLUMNS.len()];
     let velocity = COLUMNS.iter().position(|c| c.summary == Summary::Velocity);
-    let result = summarise(params, v0, stop_time, interval, &mut values);
+    let result = summarise(params, beam, v0, stop_time, interval, &mut values);
     if result.is_err() {
         values.iter_mut().for_each(|x| *x = f64::NAN);
     }
@@ -271,6 +280,7 @@ pub fn run_case(params: &Params, v0: f64, stop_time: f64, interval: f64) -> Swee
 
 fn summarise(
     params: &Params,
+    beam: Option<&SpatialBeam>,
     v0: f64,
     stop_time: f64,
     interval: f64,
@@ -279,7 +289,7 @@ fn summarise(
     let mut p = params.clone();
     p.set("impact_velocity", v0).map_err(|e| e.to_string())?;
     p.validate().map_err(|e| e.to_string())?;
-    let mut sim = Simulator::new(p).map_err(|e| e.to_string())?;
+    let mut sim = Simulator::with_beam(p, beam).map_err(|e| e.to_string())?;
     let d = sim.derived();
     let fills: Vec<Fill> = COLUMNS
         .iter()
@@ -373,6 +383,7 @@ pub fn parse_velocities(spec: &str) -> Result<Vec<f64>, String> {
 /// independent, deterministic simulation.
 pub fn run_sweep(
     params: &Params,
+    beam: Option<&SpatialBeam>,
     v0s: &[f64],
     stop_time: f64,
     interval: f64,
@@ -387,7 +398,7 @@ pub fn run_sweep(
     Ok(pool.install(|| {
         v0s.par_iter()
             .map(|&v0| {
-                let r = run_case(params, v0, stop_time, interval);
+                let r = run_case(params, beam, v0, stop_time, interval);
                 progress();
                 r
             })
@@ -409,6 +420,8 @@ pub struct SweepArgs<'a> {
     pub out: &'a Path,
     /// Plot output.
     pub plot: Option<&'a Path>,
+    /// A spatial beam file (None: the planar arm).
+    pub beam: Option<&'a Path>,
     /// Beyond the limits of [`super::limits`].
     pub force: bool,
 }
@@ -428,6 +441,11 @@ pub fn cmd_sweep(a: &SweepArgs, p: &ParamArgs) -> Result<(), String> {
         Some(j) => return Err(format!("--jobs must be >= 1, got {j}")),
     };
     let params = p.load(None)?;
+    let beam = a
+        .beam
+        .map(beam_file::load)
+        .transpose()
+        .map_err(|e| e.to_string())?;
     let runs = Size::run(a.stop_time, a.interval, params.internal_step).times(v0s.len() as u64);
     // one row per velocity
     Size {
@@ -459,7 +477,15 @@ pub fn cmd_sweep(a: &SweepArgs, p: &ParamArgs) -> Result<(), String> {
     } else {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }
-    let rows = run_sweep(&params, &v0s, a.stop_time, a.interval, jobs, &|| bar.inc(1))?;
+    let rows = run_sweep(
+        &params,
+        beam.as_ref(),
+        &v0s,
+        a.stop_time,
+        a.interval,
+        jobs,
+        &|| bar.inc(1),
+    )?;
     bar.finish_and_clear();
     let mut text = header();
     text.push('\n');
@@ -568,8 +594,8 @@ mod tests {
     fn rows_do_not_depend_on_jobs() {
         let p = Params::default();
         let v = parse_velocities("-2.0:-1.0:4").unwrap();
-        let one = run_sweep(&p, &v, 0.3, 1e-3, 1, &|| {}).unwrap();
-        let two = run_sweep(&p, &v, 0.3, 1e-3, 2, &|| {}).unwrap();
+        let one = run_sweep(&p, None, &v, 0.3, 1e-3, 1, &|| {}).unwrap();
+        let two = run_sweep(&p, None, &v, 0.3, 1e-3, 2, &|| {}).unwrap();
         for (a, b) in one.iter().zip(&two) {
             assert_eq!(a.csv(), b.csv());
         }
@@ -599,7 +625,7 @@ mod tests {
     #[test]
     fn a_failing_velocity_is_a_row_with_its_error() {
         let p = Params::default();
-        let rows = run_sweep(&p, &[-1.95, -30.0], 0.01, 1e-3, 1, &|| {}).unwrap();
+        let rows = run_sweep(&p, None, &[-1.95, -30.0], 0.01, 1e-3, 1, &|| {}).unwrap();
         assert!(rows[0].error.is_none());
         let e = rows[1].error.as_deref().unwrap();
         assert!(e.contains("impact_velocity = -30"), "{e}");

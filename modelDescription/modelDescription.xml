@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleArm"
-  guid="{d1027e39-22c8-6220-7f78-9a6400c1d8b1}"
+  guid="{f729b20c-0cd2-cef7-15bd-9f14eb02776c}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -113,7 +113,7 @@
       <Real unit="kg" start="0.2022" min="0.0001" max="10000"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="tip_mass" valueReference="6" description="Tip (payload) point mass Mt at x = L (kg). Table I: 0.153. Range [0, 1e3] kg: 0 is a bare beam struck at its end; a payload beyond a tonne is no longer a point mass on a beam of this model&apos;s range." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tip_mass" valueReference="6" description="Tip (payload) point mass Mt at x = L (kg). Table I: 0.153. Range [0, 1e3] kg: 0 is a bare beam, which takes no impact (the Hertz contact, eq. 23, is with the tip mass: an error with impact_velocity != 0, and impact_trigger strikes nothing); a payload beyond a tonne is no longer a point mass on a beam of this model&apos;s range." causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="0.153" min="0" max="1000"/>
     </ScalarVariable>
     <!-- 7 -->

@@ -231,3 +231,37 @@ fn the_static_sag_under_gravity_is_the_closed_form_cantilever() {
         "{after}"
     );
 }
+
+/// Without a tip mass there is no Hertz contact (eq. 23 is between the sphere and the tip
+/// mass): an impact at the start is refused with an error that names tip_mass, for the
+/// planar beam and for a beam file, instead of a non-finite state; a strike during the run
+/// does nothing and changes nothing.
+#[test]
+fn no_tip_mass_takes_no_impact() {
+    let p = Params {
+        tip_mass: 0.0,
+        ..Params::default()
+    };
+    let err = Simulator::new(p.clone()).unwrap_err().to_string();
+    assert!(err.contains("tip_mass = 0 is invalid"), "{err}");
+    let text = r#"{"axis": [[0, 0, 0], [1, 0, 0]],
+        "sections": [{"s": 0, "EA": 1e7, "GJ": 50, "EI2": 80, "EI3": 300,
+                      "mass_per_length": 1.2, "mass_moment_2": 1e-4, "mass_moment_3": 3e-4}],
+        "root": "hub"}"#;
+    let b = beam_file::parse(text).unwrap();
+    let err = Simulator::with_beam(Params::default(), Some(&b))
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("tip_mass (beam file) = 0 is invalid"), "{err}");
+    for beam in [None, Some(&b)] {
+        let p = Params {
+            impact_velocity: 0.0,
+            ..p.clone()
+        };
+        let mut sim = Simulator::with_beam(p, beam).unwrap();
+        sim.advance(1e-3, 0.0).unwrap();
+        let before = format!("{:?}", sim.outputs());
+        assert!(sim.strike(-2.0).is_none());
+        assert_eq!(format!("{:?}", sim.outputs()), before);
+    }
+}

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="FlexibleArm"
-  instantiationToken="{214826c0-50b1-97dd-fc6c-99d8bb11bffe}"
+  instantiationToken="{380a7050-1498-4d14-0cc4-a015a12e78e9}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -103,7 +103,7 @@
     <Float64 name="I" valueReference="3" description="Second moment of area I of the cross-section (m^4). Table I: 35.5185e-12. Range [1e-16, 1e-2] m^4: a 0.2 mm wire to a 1 m deep girder." causality="parameter" variability="fixed" initial="exact" unit="m4" min="1e-16" max="0.01" start="3.55185e-11"/>
     <Float64 name="A" valueReference="4" description="Cross-section area A (m^2). Table I: 103.23e-6. The mass per length is beam_mass / L; A enters only with shear_deformation on (shear stiffness kappa G A, rotary inertia rho I = (beam_mass / L) I / A). Range [1e-8, 1] m^2, as I." causality="parameter" variability="fixed" initial="exact" unit="m2" min="1e-8" max="1" start="0.00010323"/>
     <Float64 name="beam_mass" valueReference="5" description="Beam mass M_beam (kg); mass per length q = M_beam / L. Table I: 0.2022. Range [1e-4, 1e4] kg: a wire of a few centimetres to a 10 m steel girder." causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0001" max="10000" start="0.2022"/>
-    <Float64 name="tip_mass" valueReference="6" description="Tip (payload) point mass Mt at x = L (kg). Table I: 0.153. Range [0, 1e3] kg: 0 is a bare beam struck at its end; a payload beyond a tonne is no longer a point mass on a beam of this model&apos;s range." causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000" start="0.153"/>
+    <Float64 name="tip_mass" valueReference="6" description="Tip (payload) point mass Mt at x = L (kg). Table I: 0.153. Range [0, 1e3] kg: 0 is a bare beam, which takes no impact (the Hertz contact, eq. 23, is with the tip mass: an error with impact_velocity != 0, and impact_trigger strikes nothing); a payload beyond a tonne is no longer a point mass on a beam of this model&apos;s range." causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000" start="0.153"/>
     <Float64 name="sphere_mass" valueReference="7" description="Mass m_b of the impacting lead sphere (kg). Table I: 0.0795. Range [1e-5, 1e2] kg: a pellet to a heavy ram; the impact model treats the sphere as rigid beside its contact." causality="parameter" variability="fixed" initial="exact" unit="kg" min="1e-5" max="100" start="0.0795"/>
     <Float64 name="zeta1" valueReference="8" description="Damping ratio zeta1 of clamped mode 1 (1). Table I: 0.001. Range [0, 0.5]: structural damping of beams is 1e-4 to 0.05; the Rayleigh fit and the modal impact response assume light damping." causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="0.5" start="0.001"/>
     <Float64 name="zeta2" valueReference="9" description="Damping ratio zeta2 of clamped mode 2 (1). Table I: 0.003. Range [0, 0.5], as zeta1." causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="0.5" start="0.003"/>

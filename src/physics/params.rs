@@ -224,8 +224,9 @@ params! {
     /// 1e4] kg: a wire of a few centimetres to a 10 m steel girder.
     beam_mass: f64 = 0.2022, "kg", Range::Closed(1e-4, 1e4), false;
     /// Tip (payload) point mass Mt at x = L (kg). Table I: 0.153. Range [0, 1e3] kg: 0 is a bare
-    /// beam struck at its end; a payload beyond a tonne is no longer a point mass on a beam of
-    /// this model's range.
+    /// beam, which takes no impact (the Hertz contact, eq. 23, is with the tip mass: an error
+    /// with impact_velocity != 0, and impact_trigger strikes nothing); a payload beyond a tonne
+    /// is no longer a point mass on a beam of this model's range.
     tip_mass: f64 = 0.153, "kg", Range::Closed(0.0, 1e3), false;
     /// Mass m_b of the impacting lead sphere (kg). Table I: 0.0795. Range [1e-5, 1e2] kg: a
     /// pellet to a heavy ram; the impact model treats the sphere as rigid beside its contact.

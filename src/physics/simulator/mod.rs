@@ -29,7 +29,7 @@ use crate::physics::friction::{Friction, Transition};
 use crate::physics::impact::{Impact, modal_impact};
 use crate::physics::linalg::ArrowSolver;
 use crate::physics::modes::{Hub, Modes, modes};
-use crate::physics::params::Params;
+use crate::physics::params::{ParamError, Params};
 pub use crate::physics::signals::{Derived, Inputs, Outputs, SpatialOutputs};
 use crate::physics::spatial::floating;
 use crate::physics::spatial::mesh::SpatialBeam;
@@ -138,6 +138,21 @@ impl Simulator {
                 (model, clamped)
             }
         };
+        if params.impact_velocity != 0.0 && model.tip_mass <= 0.0 {
+            // eq. (23): the Hertz contact is between the sphere and the tip mass
+            return Err(SimError::Param(ParamError {
+                name: if beam.is_some() {
+                    "tip_mass (beam file)"
+                } else {
+                    "tip_mass"
+                }
+                .into(),
+                value: model.tip_mass,
+                allowed: "> 0 with an impact (impact_velocity != 0): the Hertz contact of the \
+                          impact (eq. 23) is between the sphere and the tip mass"
+                    .into(),
+            }));
+        }
         let (w1, w2) = (clamped.omega[0], clamped.omega[1]);
         model.set_rayleigh(w1, w2, params.zeta1, params.zeta2);
         let zeta = impact_zetas(&params);
@@ -629,13 +644,15 @@ impl Simulator {
     /// - the pulse duration is not simulated: the increment is applied at the current time.
     ///
     /// The mechanical-energy change is booked in `impact_energy`. Returns the record, or None
-    /// when the sphere does not reach the tip.
+    /// when the sphere does not reach the tip or the beam has no tip mass (the contact of
+    /// eq. 23 is with the tip mass).
     pub fn strike(&mut self, v_sphere: f64) -> Option<ImpactRecord> {
         self.sync();
         let s = &self.state;
         let u_tip = self.model.tip_radius * s.theta_dot + s.v[self.model.tip()];
         let v_rel = v_sphere - u_tip;
-        if v_sphere == 0.0 || v_rel * v_sphere.signum() <= 0.0 {
+        // without a tip mass there is no Hertz contact of eq. (23) to strike
+        if v_sphere == 0.0 || v_rel * v_sphere.signum() <= 0.0 || self.model.tip_mass <= 0.0 {
             return None;
         }
         let zeta = impact_zetas(&self.params);

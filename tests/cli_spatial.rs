@@ -237,6 +237,60 @@ fn import_beamdyn_writes_the_hand_written_blade() {
         let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
         assert!((x - y).abs() <= 1e-12 * y, "{x} {y}");
     }
+    // --hub-radius moves the root out along x: the same modes at rest (a rigid shift),
+    // stiffer ones at a hub speed (more centrifugal load)
+    let shifted = tmp("beamdyn_blade_hub.json");
+    let report = ok_stdout(&[
+        "import-beamdyn",
+        &primary,
+        "--out",
+        shifted.to_str().unwrap(),
+        "--hub-radius",
+        "1.5",
+    ]);
+    assert!(
+        report.contains("root hub at 1.5 m from the axis"),
+        "{report}"
+    );
+    let moved: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&shifted).unwrap()).unwrap();
+    let (x0, x1) = (&written["axis"], &moved["axis"]);
+    for (p, q) in x0.as_array().unwrap().iter().zip(x1.as_array().unwrap()) {
+        let (p, q) = (p[0].as_f64().unwrap(), q[0].as_f64().unwrap());
+        assert!((q - (p + 1.5)).abs() <= 1e-15 * q.abs(), "{p} {q}");
+    }
+    let c = modes(shifted.to_str().unwrap());
+    for (x, y) in c["frequency_hz"].as_array().unwrap().iter().zip(fa) {
+        let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+        assert!((x - y).abs() <= 1e-9 * y, "at rest: {x} {y}");
+    }
+    let at = |beam: &str| {
+        json(&[
+            "modes",
+            "--beam",
+            beam,
+            "--count",
+            "1",
+            "--hub-speed",
+            "5",
+            "--json",
+        ])["frequency_hz"][0]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(at(shifted.to_str().unwrap()) > at(out.to_str().unwrap()));
+    let err = fails(&[
+        "import-beamdyn",
+        &primary,
+        "--out",
+        "x.json",
+        "--hub-radius",
+        "-1",
+    ]);
+    assert!(
+        err.contains("--hub-radius must be finite and >= 0"),
+        "{err}"
+    );
 }
 
 /// A malformed BeamDyn file is refused with its file and line; nothing is written.

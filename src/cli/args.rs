@@ -134,6 +134,11 @@ pub enum Cmd {
         /// The beam file to write (JSON).
         #[arg(long)]
         out: PathBuf,
+        /// Hub radius (m, >= 0): the blade root's distance from the hub axis. BeamDyn's root
+        /// is at its origin; the key points move out along x by this much (it matters at a hub
+        /// speed: the centrifugal load grows with the radius).
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+        hub_radius: f64,
     },
     /// Campbell diagram: the first natural frequencies against a constant hub speed, with
     /// the 1x speed line (centrifugal stiffening and spin softening; Euler-Bernoulli element).

@@ -55,7 +55,11 @@ pub fn main() -> ExitCode {
             beam: Some(file),
             coriolis,
         } => spatial::cmd_modes(file, *hub, *count, *hub_speed, *coriolis, p, *json),
-        Cmd::ImportBeamdyn { primary, out } => spatial::cmd_import_beamdyn(primary, out),
+        Cmd::ImportBeamdyn {
+            primary,
+            out,
+            hub_radius,
+        } => spatial::cmd_import_beamdyn(primary, out, *hub_radius),
         Cmd::Campbell {
             max_speed,
             count,

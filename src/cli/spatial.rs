@@ -149,12 +149,21 @@ pub fn cmd_modes(
 
 /// Imports the BeamDyn blade of the primary input file `primary` and writes it to `out` as a
 /// beam file; prints what it holds and what of BeamDyn's files the beam does not use.
-pub fn cmd_import_beamdyn(primary: &Path, out: &Path) -> Result<(), String> {
-    let import = beamdyn::import(primary)?;
+pub fn cmd_import_beamdyn(primary: &Path, out: &Path, hub_radius: f64) -> Result<(), String> {
+    if !(hub_radius.is_finite() && hub_radius >= 0.0) {
+        return Err(format!(
+            "--hub-radius must be finite and >= 0, got {hub_radius}"
+        ));
+    }
+    let mut import = beamdyn::import(primary)?;
+    for p in import.beam.axis.iter_mut() {
+        p.x += hub_radius;
+    }
     let text = beam_file::to_json(&import.beam, &import.twist_deg)?;
     std::fs::write(out, text).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     let mut report = format!(
-        "wrote {}: {} key points, {} stations, root hub\nnot used by the beam:\n",
+        "wrote {}: {} key points, {} stations, root hub at {hub_radius} m from the axis\nnot \
+         used by the beam:\n",
         out.display(),
         import.beam.axis.len(),
         import.beam.stations.len()

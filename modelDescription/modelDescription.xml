@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleArm"
-  guid="{986ef3f0-186b-2518-1214-8d7f6b1aed31}"
+  guid="{e075e7dd-d592-998d-d131-2a062cceba16}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -65,7 +65,9 @@
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
-    <Unit name="m/s2"/>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
@@ -366,6 +368,26 @@
     <ScalarVariable name="rayleigh_b2" valueReference="307" description="Stiffness-proportional Rayleigh coefficient b2, eq. (14)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="beam_file" valueReference="99" description="Beam file (JSON, docs/beam-file.md) of a spatial beam, a path relative to the FMU&apos;s resources directory or absolute; empty: the planar beam of the parameters (Table I)" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="tip_flap_deflection" valueReference="250" description="Spatial beam: the tip&apos;s elastic deflection along the hub axis z (flap, out of the hub plane)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="tip_twist" valueReference="251" description="Spatial beam: the tip&apos;s elastic rotation about its tangent (twist)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="root_moment_flap" valueReference="252" description="Spatial beam: the root section&apos;s bending moment about section axis 2 (flap), from element 1&apos;s section forces" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="root_torque" valueReference="253" description="Spatial beam: the root section&apos;s torque about its tangent, from element 1&apos;s section forces" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -388,6 +410,10 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="43"/>
@@ -417,6 +443,10 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -77,8 +77,9 @@ fn parameters_have_physical_ranges() {
         .split("<ScalarVariable")
         .filter(|v| v.contains("causality=\"parameter\""))
         .collect();
-    assert_eq!(params.len(), flexarm::physics::params::PARAMS.len());
-    for v in params {
+    // the numeric parameters and the String beam_file
+    assert_eq!(params.len(), flexarm::physics::params::PARAMS.len() + 1);
+    for v in params.into_iter().filter(|v| !v.contains("<String")) {
         // a Boolean has its two values; every number has a range
         assert!(
             v.contains("<Boolean") || (v.contains(" min=\"") && v.contains(" max=\"")),

@@ -549,6 +549,7 @@ fn matrix() -> Matrix {
     );
     let (angle, stuck, transitions) = (vr("hub_angle"), vr("stuck"), vr("stick_slip_transitions"));
     let restitution = vr("restitution");
+    let beam_file = vr("beam_file");
 
     // --- functions without an instance -------------------------------------------------
     m.add(
@@ -1175,9 +1176,9 @@ fn matrix() -> Matrix {
     );
     m.error(
         "fmi2GetString",
-        "a Real value reference (no String variables)",
+        "a Real value reference",
         Stepping,
-        &["(hub_angle) is a Real variable; the FMU has no String variables"],
+        &["(hub_angle) is a Real variable, not String"],
         move |i| {
             let mut x = [ptr::null()];
             unsafe { fmu().fmi2GetString(i.c, [angle].as_ptr(), 1, x.as_mut_ptr()) }
@@ -1520,15 +1521,57 @@ fn matrix() -> Matrix {
         "fmi2SetString",
         "a Real value reference",
         Instantiated,
-        &["(L) is a Real variable; the FMU has no String variables"],
+        &["(L) is a Real variable, not String"],
         move |i| unsafe { fmu().fmi2SetString(i.c, [l].as_ptr(), 1, [c"0.5".as_ptr()].as_ptr()) },
     );
     m.error(
         "fmi2SetString",
-        "a NULL string for an unknown value reference",
+        "an unknown value reference",
         Instantiated,
         &["unknown value reference 999999"],
-        |i| unsafe { fmu().fmi2SetString(i.c, [UNKNOWN_VR].as_ptr(), 1, [ptr::null()].as_ptr()) },
+        |i| unsafe { fmu().fmi2SetString(i.c, [UNKNOWN_VR].as_ptr(), 1, [c"x".as_ptr()].as_ptr()) },
+    );
+    m.error(
+        "fmi2SetString",
+        "a NULL string",
+        Instantiated,
+        &["value[0] is NULL"],
+        move |i| unsafe {
+            fmu().fmi2SetString(i.c, [beam_file].as_ptr(), 1, [ptr::null()].as_ptr())
+        },
+    );
+    m.error(
+        "fmi2SetString",
+        "a string that is not UTF-8",
+        Instantiated,
+        &["value[0] is not UTF-8"],
+        move |i| unsafe {
+            fmu().fmi2SetString(
+                i.c,
+                [beam_file].as_ptr(),
+                1,
+                [c"\xff.json".as_ptr()].as_ptr(),
+            )
+        },
+    );
+    m.error(
+        "fmi2SetString",
+        "beam_file after initialization",
+        Stepping,
+        &["beam_file has variability \"fixed\""],
+        move |i| unsafe {
+            fmu().fmi2SetString(i.c, [beam_file].as_ptr(), 1, [c"a.json".as_ptr()].as_ptr())
+        },
+    );
+    m.error(
+        "fmi2GetReal",
+        "a String value reference",
+        Stepping,
+        &["(beam_file) is a String variable, not Real"],
+        move |i| {
+            let mut x = [0.0];
+            unsafe { fmu().fmi2GetReal(i.c, [beam_file].as_ptr(), 1, x.as_mut_ptr()) }
+        },
     );
     m.illegal("fmi2SetString", Error, |i| unsafe {
         fmu().fmi2SetString(i.c, ptr::null(), 0, ptr::null())

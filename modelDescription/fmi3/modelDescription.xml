@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="FlexibleArm"
-  instantiationToken="{f161ac92-81ed-5d81-0f6d-79477d69d4ee}"
+  instantiationToken="{7cb06ce0-0169-503d-0b84-0babd6ecba42}"
   description="Flexible one-link robot arm struck at its tip: FE beam, Hertz impact as initial conditions, stick-slip hub friction (after Chapnik, Heppler and Aplevich 1991)"
   version="0.1.0"
   generationTool="flexarm 0.1.0"
@@ -69,7 +69,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
-    <Unit name="m/s2"/>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
@@ -165,6 +167,13 @@
     <Float64 name="omega2" valueReference="305" description="Second clamped natural frequency" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad/s"/>
     <Float64 name="rayleigh_b1" valueReference="306" description="Mass-proportional Rayleigh coefficient b1, eq. (14)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
     <Float64 name="rayleigh_b2" valueReference="307" description="Stiffness-proportional Rayleigh coefficient b2, eq. (14)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
+    <String name="beam_file" valueReference="99" description="Beam file (JSON, docs/beam-file.md) of a spatial beam, a path relative to the FMU&apos;s resources directory or absolute; empty: the planar beam of the parameters (Table I)" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="tip_flap_deflection" valueReference="250" description="Spatial beam: the tip&apos;s elastic deflection along the hub axis z (flap, out of the hub plane)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="tip_twist" valueReference="251" description="Spatial beam: the tip&apos;s elastic rotation about its tangent (twist)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="root_moment_flap" valueReference="252" description="Spatial beam: the root section&apos;s bending moment about section axis 2 (flap), from element 1&apos;s section forces" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_torque" valueReference="253" description="Spatial beam: the root section&apos;s torque about its tangent, from element 1&apos;s section forces" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="node_deflection" valueReference="400" description="Elastic deflections w_j of the beam nodes j = 1..N from the rigid-body line (node 0 at the hub is clamped: w_0 = 0)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm">
       <Dimension valueReference="24"/>
     </Float64>
@@ -177,6 +186,14 @@
     <Float64 name="mode_shapes" valueReference="403" description="Nodal deflections w_j (j = 1..N, columns) of the first impact_modes mass-normalised clamped modes (rows)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m">
       <Dimension valueReference="25"/>
       <Dimension valueReference="24"/>
+    </Float64>
+    <Float64 name="node_displacement" valueReference="404" description="Elastic displacements [x, y, z] of the beam nodes j = 1..N (rows) in the hub frame, relative to the hub&apos;s rigid rotation (planar beam: (0, w_j, 0))" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension valueReference="24"/>
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="node_rotation_xyz" valueReference="405" description="Elastic rotation vectors [x, y, z] of the beam nodes j = 1..N (rows) in the hub frame, relative to the hub&apos;s rigid rotation (planar beam: (0, 0, w_j&apos;))" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+      <Dimension valueReference="24"/>
+      <Dimension start="3"/>
     </Float64>
   </ModelVariables>
   <ModelStructure>
@@ -199,8 +216,14 @@
     <Output valueReference="216"/>
     <Output valueReference="217"/>
     <Output valueReference="218"/>
+    <Output valueReference="250"/>
+    <Output valueReference="251"/>
+    <Output valueReference="252"/>
+    <Output valueReference="253"/>
     <Output valueReference="400"/>
     <Output valueReference="401"/>
+    <Output valueReference="404"/>
+    <Output valueReference="405"/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>
@@ -228,9 +251,15 @@
     <InitialUnknown valueReference="305"/>
     <InitialUnknown valueReference="306"/>
     <InitialUnknown valueReference="307"/>
+    <InitialUnknown valueReference="250"/>
+    <InitialUnknown valueReference="251"/>
+    <InitialUnknown valueReference="252"/>
+    <InitialUnknown valueReference="253"/>
     <InitialUnknown valueReference="400"/>
     <InitialUnknown valueReference="401"/>
     <InitialUnknown valueReference="402"/>
     <InitialUnknown valueReference="403"/>
+    <InitialUnknown valueReference="404"/>
+    <InitialUnknown valueReference="405"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -285,6 +285,10 @@ pub enum Cmd {
         /// binary serves both.
         #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
         fmi: u8,
+        /// A beam file (docs/beam-file.md) to put into the FMU's resources/: a master sets
+        /// the String parameter beam_file to its file name to simulate that spatial beam.
+        #[arg(long, value_name = "FILE")]
+        beam: Option<PathBuf>,
     },
     /// Write modelDescription.xml generated from the variable table.
     ModelDescription {

@@ -178,6 +178,7 @@ pub fn cmd_package(
     binary: &[String],
     so: Option<&Path>,
     fmi: u8,
+    beam: Option<&Path>,
 ) -> Result<(), String> {
     let exe = std::env::current_exe()
         .map_err(|e| format!("cannot locate the flexarm executable: {e}"))?;
@@ -195,7 +196,7 @@ pub fn cmd_package(
     } else {
         crate::fmi::package::FmiVersion::V2
     };
-    crate::fmi::package::write_fmu(out, &binaries, version)?;
+    crate::fmi::package::write_fmu_with(out, &binaries, version, beam)?;
     let list: Vec<String> = binaries
         .iter()
         .map(|(p, path)| format!("{} {}", p.name(), path.display()))

@@ -131,7 +131,8 @@ pub fn main() -> ExitCode {
             binary,
             so,
             fmi,
-        } => info::cmd_package(out, binary, so.as_deref(), *fmi),
+            beam,
+        } => info::cmd_package(out, binary, so.as_deref(), *fmi, beam.as_deref()),
         Cmd::ModelDescription { out } => crate::fmi::model_description::write(out),
         Cmd::Tables => print(&tables()),
     };

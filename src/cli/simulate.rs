@@ -216,6 +216,7 @@ impl<'a> CsvRows<'a> {
             r = r.and_then(|()| match c.ty {
                 VarType::Real => write!(self.w, ",{x:e}"),
                 VarType::Integer | VarType::Boolean => write!(self.w, ",{}", x as i64),
+                VarType::String => Ok(()),
             });
         }
         r

@@ -201,6 +201,29 @@ pub unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a CStr> {
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) })
 }
 
+/// The `n` C strings at `p` as text: the array checked as by [`slice`], each string non-NULL
+/// and UTF-8 (the message names the array `what` and the index).
+///
+/// # Safety
+/// `p` is NULL or points to `n` pointers, each NULL or NUL-terminated.
+pub unsafe fn texts<'a>(
+    p: *const *const c_char,
+    n: usize,
+    what: &str,
+) -> Result<Vec<&'a str>, Failure> {
+    // SAFETY: per the contract.
+    let raw = unsafe { slice(p, n, what) }?;
+    raw.iter()
+        .enumerate()
+        .map(|(i, &s)| {
+            // SAFETY: per the contract.
+            let c = unsafe { c_str(s) }.ok_or_else(|| error(format!("{what}[{i}] is NULL")))?;
+            c.to_str()
+                .map_err(|_| error(format!("{what}[{i}] is not UTF-8")))
+        })
+        .collect()
+}
+
 /// The message of a panic payload.
 pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     payload

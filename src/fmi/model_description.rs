@@ -52,6 +52,7 @@ const UNITS: &[(&str, [i32; 4])] = &[
     ("kg.m2", [1, 2, 0, 0]),
     ("m", [0, 1, 0, 0]),
     ("m/s", [0, 1, -1, 0]),
+    ("m/s2", [0, 1, -2, 0]),
     ("m2", [0, 2, 0, 0]),
     ("m2/N", [-1, 1, 2, 0]),
     ("m4", [0, 4, 0, 0]),
@@ -193,9 +194,13 @@ fn type_element(v: &Variable) -> String {
         VarType::Real => number(x),
         VarType::Integer => format!("{}", x as i64),
         VarType::Boolean => (if x != 0.0 { "true" } else { "false" }).to_string(),
+        VarType::String => String::new(),
     };
     if let Some(s) = v.start {
         let _ = write!(attrs, " start=\"{}\"", fmt(s));
+    }
+    if let Some(text) = v.start_text() {
+        let _ = write!(attrs, " start=\"{}\"", escape(text));
     }
     if v.ty != VarType::Boolean {
         if let Some(m) = v.min() {
@@ -209,6 +214,7 @@ fn type_element(v: &Variable) -> String {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
         VarType::Boolean => "Boolean",
+        VarType::String => "String",
     };
     format!("<{name}{attrs}/>")
 }
@@ -378,10 +384,16 @@ mod tests {
     #[test]
     fn structure_lists_outputs_and_initial_unknowns() {
         let outs = output_indices();
-        assert_eq!(outs.len(), crate::fmi::variables::outputs().count());
+        assert_eq!(
+            outs.len(),
+            crate::fmi::variables::outputs().count()
+                + crate::fmi::variables::spatial_outputs().count()
+        );
         let init = initial_unknown_indices();
         assert!(init.windows(2).all(|w| w[0] < w[1]));
         assert_eq!(init.len(), outs.len() + 8);
-        assert!(!xml().contains("start=\"\""));
+        // only the String beam_file starts empty
+        assert_eq!(xml().matches("start=\"\"").count(), 1);
+        assert!(xml().contains("<String start=\"\"/>"));
     }
 }

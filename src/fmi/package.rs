@@ -237,6 +237,19 @@ pub fn write_fmu(
     binaries: &[(Platform, PathBuf)],
     fmi: FmiVersion,
 ) -> Result<(), String> {
+    write_fmu_with(out, binaries, fmi, None)
+}
+
+/// [`write_fmu`], with the beam file `beam` (checked as a beam file) as
+/// `resources/<its file name>`. The modelDescription stays the generated one (beam_file
+/// starts empty, the planar beam): a master selects the packaged beam by setting beam_file to
+/// the file name (docs/fmu.md, "The spatial beam").
+pub fn write_fmu_with(
+    out: &Path,
+    binaries: &[(Platform, PathBuf)],
+    fmi: FmiVersion,
+    beam: Option<&Path>,
+) -> Result<(), String> {
     if binaries.is_empty() {
         return Err("no binary to package".into());
     }
@@ -265,6 +278,16 @@ pub fn write_fmu(
         }
     }
     entries.push(("documentation/index.html".into(), documentation(fmi).into()));
+    if let Some(path) = beam {
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .ok_or_else(|| format!("beam file {}: no UTF-8 file name", path.display()))?;
+        crate::physics::spatial::beam_file::load(path)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        entries.push((format!("resources/{name}"), bytes));
+    }
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }

@@ -8,12 +8,36 @@
 //! edit there; the test `model_description_is_current` fails when the checked-in XML is stale.
 
 use crate::physics::params::{PARAMS, ParamInfo};
-use crate::physics::signals::{DERIVED, Derived, INPUTS, Inputs, OUTPUTS, Outputs, Signal};
+use crate::physics::signals::{
+    DERIVED, Derived, INPUTS, Inputs, Kind, OUTPUTS, Outputs, SPATIAL_OUTPUTS, Signal,
+    SpatialOutputs,
+};
 use std::sync::LazyLock;
 
-/// The type of a variable: the physics layer's kind of value (Real, Integer, Boolean), which
-/// each FMI version names in its own way (fmi2Real, fmi3Float64, ...).
-pub use crate::physics::signals::Kind as VarType;
+/// The type of a variable: the physics layer's kinds of value (Real, Integer, Boolean) and
+/// the FMI layer's String (the beam file's name), which each FMI version names in its own
+/// way (fmi2Real, fmi3Float64, ...).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    /// A real number (f64).
+    Real,
+    /// An integer (a count or a size).
+    Integer,
+    /// A truth value.
+    Boolean,
+    /// A text (only `beam_file`).
+    String,
+}
+
+impl From<Kind> for VarType {
+    fn from(k: Kind) -> Self {
+        match k {
+            Kind::Real => VarType::Real,
+            Kind::Integer => VarType::Integer,
+            Kind::Boolean => VarType::Boolean,
+        }
+    }
+}
 
 /// Causality (the same four in FMI 2.0 and 3.0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,6 +88,10 @@ pub enum Access {
     },
     /// A simulator output.
     Output(fn(&Outputs) -> f64),
+    /// A spatial beam's output (zero for the planar beam).
+    Spatial(fn(&SpatialOutputs) -> f64),
+    /// The String parameter `beam_file`: the instance holds its text.
+    BeamFile,
     /// A derived constant.
     Derived(fn(&Derived) -> f64),
 }
@@ -115,6 +143,14 @@ impl Variable {
             _ => None,
         }
     }
+
+    /// The start value of a String variable.
+    pub fn start_text(&self) -> Option<&'static str> {
+        match self.access {
+            Access::BeamFile => Some(BEAM_FILE.2),
+            _ => None,
+        }
+    }
 }
 
 /// First value reference of each group.
@@ -123,8 +159,22 @@ pub const VR_PARAMS: u32 = 1;
 pub const VR_HUB_TORQUE: u32 = 100;
 /// First value reference of the outputs.
 pub const VR_OUTPUTS: u32 = 200;
+/// First value reference of the spatial outputs: after the outputs' range, with room for
+/// more outputs, so that neither group renumbers the other.
+pub const VR_SPATIAL_OUTPUTS: u32 = 250;
 /// First value reference of the calculated parameters.
 pub const VR_DERIVED: u32 = 300;
+/// Value reference of `beam_file`: the last of the parameters' range (the numeric parameters
+/// count up from [`VR_PARAMS`]).
+pub const VR_BEAM_FILE: u32 = 99;
+
+/// The String parameter that selects the beam: its name, description and start value.
+pub const BEAM_FILE: (&str, &str, &str) = (
+    "beam_file",
+    "Beam file (JSON, docs/beam-file.md) of a spatial beam, a path relative to the FMU's \
+     resources directory or absolute; empty: the planar beam of the parameters (Table I)",
+    "",
+);
 
 /// Real signals change continuously, the others only at events.
 fn variability_of(ty: VarType) -> Variability {
@@ -147,11 +197,27 @@ fn signal_rows<S: 'static>(
         .map(move |(i, s)| row(s, first + i as u32))
 }
 
+/// The output row of the signal `s`, read through `access`.
+fn output_row<S>(s: &'static Signal<S>, vr: u32, access: Access) -> Variable {
+    Variable {
+        name: s.name,
+        vr,
+        ty: s.kind.into(),
+        causality: Causality::Output,
+        variability: variability_of(s.kind.into()),
+        initial: Some(Initial::Calculated),
+        unit: s.unit,
+        description: s.description,
+        start: None,
+        access,
+    }
+}
+
 fn build() -> Vec<Variable> {
     let params = PARAMS.iter().enumerate().map(|(i, p)| Variable {
         name: p.name,
         vr: VR_PARAMS + i as u32,
-        ty: p.kind,
+        ty: p.kind.into(),
         causality: Causality::Parameter,
         variability: if p.tunable {
             Variability::Tunable
@@ -164,13 +230,25 @@ fn build() -> Vec<Variable> {
         start: Some(p.default),
         access: Access::Param(p),
     });
+    let beam_file = Variable {
+        name: BEAM_FILE.0,
+        vr: VR_BEAM_FILE,
+        ty: VarType::String,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: "",
+        description: BEAM_FILE.1,
+        start: None,
+        access: Access::BeamFile,
+    };
     let inputs = signal_rows(INPUTS, VR_HUB_TORQUE, |s: &'static Signal<Inputs>, vr| {
         Variable {
             name: s.name,
             vr,
-            ty: s.kind,
+            ty: s.kind.into(),
             causality: Causality::Input,
-            variability: variability_of(s.kind),
+            variability: variability_of(s.kind.into()),
             initial: None,
             unit: s.unit,
             description: s.description,
@@ -182,24 +260,18 @@ fn build() -> Vec<Variable> {
         }
     });
     let outputs = signal_rows(OUTPUTS, VR_OUTPUTS, |s: &'static Signal<Outputs>, vr| {
-        Variable {
-            name: s.name,
-            vr,
-            ty: s.kind,
-            causality: Causality::Output,
-            variability: variability_of(s.kind),
-            initial: Some(Initial::Calculated),
-            unit: s.unit,
-            description: s.description,
-            start: None,
-            access: Access::Output(s.get),
-        }
+        output_row(s, vr, Access::Output(s.get))
     });
+    let spatial = signal_rows(
+        SPATIAL_OUTPUTS,
+        VR_SPATIAL_OUTPUTS,
+        |s: &'static Signal<SpatialOutputs>, vr| output_row(s, vr, Access::Spatial(s.get)),
+    );
     let derived = signal_rows(DERIVED, VR_DERIVED, |s: &'static Signal<Derived>, vr| {
         Variable {
             name: s.name,
             vr,
-            ty: s.kind,
+            ty: s.kind.into(),
             causality: Causality::CalculatedParameter,
             variability: Variability::Fixed,
             initial: Some(Initial::Calculated),
@@ -209,7 +281,15 @@ fn build() -> Vec<Variable> {
             access: Access::Derived(s.get),
         }
     });
-    params.chain(inputs).chain(outputs).chain(derived).collect()
+    // the String parameter and the spatial outputs last: the FMI 2.0 indices of the other
+    // variables stay what they were before them
+    params
+        .chain(inputs)
+        .chain(outputs)
+        .chain(derived)
+        .chain([beam_file])
+        .chain(spatial)
+        .collect()
 }
 
 static TABLE: LazyLock<Vec<Variable>> = LazyLock::new(build);
@@ -247,11 +327,19 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
     variables().iter().find(|v| v.name == name)
 }
 
-/// The outputs, in table order: the CLI's CSV columns after `time`.
+/// The outputs of every beam, in table order: the CLI's CSV columns after `time` (the
+/// spatial outputs, [`spatial_outputs`], follow them for a spatial beam).
 pub fn outputs() -> impl Iterator<Item = &'static Variable> {
     variables()
         .iter()
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| matches!(v.access, Access::Output(_)))
+}
+
+/// The spatial beam's outputs, in table order.
+pub fn spatial_outputs() -> impl Iterator<Item = &'static Variable> {
+    variables()
+        .iter()
+        .filter(|v| matches!(v.access, Access::Spatial(_)))
 }
 
 /// Formats an output value for CSV: Booleans and Integers as integers, Reals round-trip.
@@ -259,6 +347,7 @@ pub fn format_value(v: &Variable, x: f64) -> String {
     match v.ty {
         VarType::Real => format!("{x:e}"),
         VarType::Integer | VarType::Boolean => format!("{}", x as i64),
+        VarType::String => String::new(),
     }
 }
 
@@ -283,7 +372,10 @@ pub fn markdown_tables() -> String {
                     Variability::Tunable => "tunable",
                     _ => "fixed",
                 };
-                let start = v.start.map(format_number).unwrap_or_default();
+                let start = match v.start_text() {
+                    Some(text) => format!("\"{text}\""),
+                    None => v.start.map(format_number).unwrap_or_default(),
+                };
                 let range = match (v.min(), v.max()) {
                     (Some(lo), Some(hi)) => {
                         format!("[{}, {}]", format_number(lo), format_number(hi))

@@ -345,6 +345,7 @@ impl Inst {
                 VarType::Real => self.get_real(&[v.vr]).unwrap()[0].to_bits(),
                 VarType::Integer => self.get_int(&[v.vr]).unwrap()[0] as u64,
                 VarType::Boolean => self.get_bool(&[v.vr]).unwrap()[0] as u64,
+                VarType::String => unreachable!("outputs are numbers"),
             })
             .collect()
     }

@@ -360,6 +360,7 @@ impl Driver<'_> {
                         out.push(x as u64);
                         st
                     }
+                    VarType::String => unreachable!("outputs are numbers"),
                 };
                 if st != fmi2Status_fmi2OK {
                     return None;

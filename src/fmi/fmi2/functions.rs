@@ -10,7 +10,7 @@
 #![allow(non_snake_case)]
 
 use super::frame::{Component, INSTANCE_TAG, component, fmi2_function};
-use crate::fmi::ffi::{States, Tagged, c_str, out, panic_text, slice, slice_mut};
+use crate::fmi::ffi::{States, Tagged, c_str, out, panic_text, slice, slice_mut, texts};
 use crate::fmi::instance::Instance;
 use crate::fmi::logging::{Logger, Status, discard, error};
 use crate::fmi::model_description::guid;
@@ -65,8 +65,9 @@ fmi2_function! {
 /// instance name is NULL or empty, the type is Model Exchange (or unknown), or the GUID is
 /// NULL, empty or does not match this binary. NULL `functions` or a NULL logger also give
 /// NULL, silently (there is nothing to log to); FMI 2.0 requires the logger. The memory
-/// callbacks may be NULL: this FMU never calls them. `fmuResourceLocation` may be anything:
-/// no resources are needed.
+/// callbacks may be NULL: this FMU never calls them. `fmuResourceLocation` is where a
+/// relative `beam_file` is looked up when it is a `file:` URI; anything else (NULL too) is
+/// accepted, and a relative `beam_file` is then refused when it is loaded.
 ///
 /// # Safety
 /// See the module documentation.
@@ -80,7 +81,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let _ = (fmuResourceLocation, visible);
+    let _ = visible;
     let made = catch_unwind(|| {
         // SAFETY: per the contract, `functions` is NULL or valid.
         let f = unsafe { functions.as_ref() }?;
@@ -130,7 +131,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
             None => return fail("fmuGUID is NULL".into()),
         }
-        let instance = Instance::new(log);
+        // SAFETY: per the contract, the location is NULL or NUL-terminated.
+        let resources = unsafe { c_str(fmuResourceLocation) }
+            .and_then(|u| u.to_str().ok())
+            .and_then(crate::fmi::instance::resource_dir_from_uri);
+        let instance = Instance::new(log).with_resources(resources);
         instance.log.trace(|| "fmi2Instantiate".into());
         let states = States::default();
         Some(Tagged::into_raw(
@@ -267,13 +272,14 @@ fmi2_function! {
 }
 
 fmi2_function! {
-    /// fmi2GetString: the FMU has no String variables (only `nvr == 0` succeeds).
+    /// fmi2GetString: the String parameter beam_file (the text stays valid until the next
+    /// call on the instance).
     fn fmi2GetString(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String)
         allowed GET;
-    |_, _| {
+    |inst, _| {
         let vrs = slice(vr, nvr, "vr")?;
-        slice_mut(value, nvr, "value")?;
-        Instance::no_strings(vrs)
+        let out = slice_mut(value, nvr, "value")?;
+        inst.get_text(vrs, |i, text| out[i] = text.as_ptr())
     }
 }
 
@@ -312,13 +318,14 @@ fmi2_function! {
 }
 
 fmi2_function! {
-    /// fmi2SetString: the FMU has no String variables (only `nvr == 0` succeeds).
+    /// fmi2SetString: the String parameter beam_file (before fmi2ExitInitializationMode;
+    /// each string non-NULL and UTF-8).
     fn fmi2SetString(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String)
         allowed SET;
-    |_, _| {
+    |inst, _| {
         let vrs = slice(vr, nvr, "vr")?;
-        slice(value, nvr, "value")?;
-        Instance::no_strings(vrs)
+        let vals = texts(value, nvr, "value")?;
+        inst.set_text(vrs, &vals)
     }
 }
 

@@ -138,6 +138,7 @@ fn core_type(ty: Type) -> VarType {
         Type::Float64 => VarType::Real,
         Type::UInt32 | Type::UInt64 => VarType::Integer,
         Type::Boolean => VarType::Boolean,
+        Type::String => VarType::String,
     }
 }
 
@@ -149,6 +150,12 @@ impl Instance {
             mode: Mode::Instantiated,
             options,
         }
+    }
+
+    /// The instance with the FMU's resources directory `dir` (from resourcePath).
+    pub fn with_resources(mut self, dir: Option<std::path::PathBuf>) -> Self {
+        self.core = self.core.with_resources(dir);
+        self
     }
 
     /// The logger.
@@ -290,6 +297,10 @@ impl Instance {
     fn size(&mut self, v: &Var3) -> Result<usize, Failure> {
         let mut n = 1usize;
         for d in v.dims {
+            if let Some(k) = super::variables::fixed_dimension(d) {
+                n = n.saturating_mul(k);
+                continue;
+            }
             let p = super::variables::by_name3(d)
                 .ok_or_else(|| error(format!("dimension {d} of {} is unknown", v.name)))?;
             let mut x = 0.0;
@@ -347,16 +358,49 @@ impl Instance {
     /// only the structural parameters can, and they only there (FMI 3.0: a structural
     /// parameter "can only be changed in Configuration Mode or Reconfiguration Mode").
     pub fn set<T: Value>(&mut self, vrs: &[u32], values: &[T]) -> Result<Status, Failure> {
-        if values.len() != vrs.len() {
+        self.check_set(vrs, values.len(), T::TYPE)?;
+        self.core
+            .set(vrs, core_type(T::TYPE), |i| values[i].to_f64())
+    }
+
+    /// fmi3GetString: the text of each String value reference (valid until the next call on
+    /// the instance).
+    pub fn get_text(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [*const std::ffi::c_char],
+    ) -> Result<Status, Failure> {
+        for &vr in vrs {
+            Self::variable(vr, Type::String)?;
+        }
+        if out.len() != vrs.len() {
             return Err(error(format!(
                 "nValues = {} but the {} value references are scalars holding {} values",
-                values.len(),
+                out.len(),
+                vrs.len(),
+                vrs.len()
+            )));
+        }
+        self.core.get_text(vrs, |i, text| out[i] = text.as_ptr())
+    }
+
+    /// fmi3SetString: as [`Instance::set`] for the String parameter beam_file.
+    pub fn set_text(&mut self, vrs: &[u32], values: &[&str]) -> Result<Status, Failure> {
+        self.check_set(vrs, values.len(), Type::String)?;
+        self.core.set_text(vrs, values)
+    }
+
+    /// The FMI 3.0 checks of a set of `n` values of type `ty` to `vrs`.
+    fn check_set(&self, vrs: &[u32], n: usize, ty: Type) -> Result<(), Failure> {
+        if n != vrs.len() {
+            return Err(error(format!(
+                "nValues = {n} but the {} value references are scalars holding {} values",
                 vrs.len(),
                 vrs.len()
             )));
         }
         for &vr in vrs {
-            let v = Self::variable(vr, T::TYPE)?;
+            let v = Self::variable(vr, ty)?;
             match v.source {
                 Source::Time => {
                     return Err(error(format!(
@@ -393,8 +437,7 @@ impl Instance {
                 )));
             }
         }
-        self.core
-            .set(vrs, core_type(T::TYPE), |i| values[i].to_f64())
+        Ok(())
     }
 
     /// Rejects any value reference: the FMU has no String or Binary variables.

@@ -7,7 +7,7 @@
 //! The checked-in copy [`CHECKED_IN_PATH`] must equal [`xml`]; `tests/model_description.rs`
 //! fails when it is stale.
 
-use super::variables::{Causality3, Type, Var3, variables3};
+use super::variables::{Causality3, Type, Var3, fixed_dimension, variables3};
 use crate::fmi::model_description::{
     DESCRIPTION, MODEL_IDENTIFIER, Stamped, base_unit_attributes, categories_and_experiment,
     escape, initial, number, variability, write_text,
@@ -50,6 +50,7 @@ fn value_text(ty: Type, x: f64) -> String {
         Type::Float64 => number(x),
         Type::UInt32 | Type::UInt64 => format!("{}", x as u64),
         Type::Boolean => (if x != 0.0 { "true" } else { "false" }).to_string(),
+        Type::String => String::new(),
     }
 }
 
@@ -97,17 +98,25 @@ fn variable_element(x: &mut String, v: &Var3) {
     if let Some(s) = v.start {
         let _ = write!(x, " start=\"{}\"", value_text(v.ty, s));
     }
-    if v.dims.is_empty() {
+    let start_text = v.start_text();
+    if v.dims.is_empty() && start_text.is_none() {
         x.push_str("/>\n");
         return;
     }
     x.push_str(">\n");
     for d in v.dims {
+        if let Some(n) = fixed_dimension(d) {
+            let _ = writeln!(x, "      <Dimension start=\"{n}\"/>");
+            continue;
+        }
         let vr = variables3()
             .iter()
             .find(|p| p.name == *d)
             .map_or(u32::MAX, |p| p.vr);
         let _ = writeln!(x, "      <Dimension valueReference=\"{vr}\"/>");
+    }
+    if let Some(text) = start_text {
+        let _ = writeln!(x, "      <Start value=\"{}\"/>", escape(text));
     }
     let _ = writeln!(x, "    </{}>", v.ty.name());
 }
@@ -241,8 +250,10 @@ mod tests {
         let outs = output_vrs();
         assert_eq!(
             outs.len(),
-            crate::fmi::variables::outputs().count() + 2,
-            "the scalar outputs and the two nodal arrays"
+            crate::fmi::variables::outputs().count()
+                + crate::fmi::variables::spatial_outputs().count()
+                + 4,
+            "the scalar outputs and the four nodal arrays"
         );
         let init = initial_unknown_vrs();
         assert!(init.len() > outs.len());

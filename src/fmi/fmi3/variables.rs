@@ -11,7 +11,9 @@
 //! hub is clamped to the rigid-body line, w = w' = 0, see [`crate::physics::beam`]), so
 //! their dimension is `elements` itself; `natural_frequencies` holds the first
 //! `impact_modes` clamped modes and `mode_shapes` (`impact_modes` x `elements`, row-major)
-//! their nodal deflections.
+//! their nodal deflections. `node_displacement` and `node_rotation_xyz` (`elements` x 3,
+//! row-major) hold the free nodes' displacement and rotation vectors in the hub frame
+//! ([`Simulator::node_motion`]); for the planar beam (0, w_j, 0) and (0, 0, w_j').
 
 use crate::fmi::variables::{Causality, Initial, VarType, Variability, Variable, variables};
 use crate::physics::beam::{node_deflections, node_rotations};
@@ -29,6 +31,8 @@ pub enum Type {
     UInt64,
     /// fmi3Boolean.
     Boolean,
+    /// fmi3String.
+    String,
 }
 
 impl Type {
@@ -39,6 +43,7 @@ impl Type {
             Type::UInt32 => "UInt32",
             Type::UInt64 => "UInt64",
             Type::Boolean => "Boolean",
+            Type::String => "String",
         }
     }
 }
@@ -79,6 +84,10 @@ pub enum ArrayKind {
     NaturalFrequencies,
     /// w_j of clamped mode k, row k (m per unit modal coordinate).
     ModeShapes,
+    /// The displacement [x, y, z] of node j = 1..N in the hub frame, row j (m).
+    NodeDisplacement,
+    /// The rotation vector [x, y, z] of node j = 1..N in the hub frame, row j (rad).
+    NodeRotationXyz,
 }
 
 /// Where a value comes from.
@@ -169,7 +178,28 @@ const ARRAYS: &[(ArrayKind, &str, Causality, &str, &str, &[&str])] = &[
          clamped modes (rows)",
         &["impact_modes", "elements"],
     ),
+    (
+        ArrayKind::NodeDisplacement,
+        "node_displacement",
+        Causality::Output,
+        "m",
+        "Elastic displacements [x, y, z] of the beam nodes j = 1..N (rows) in the hub frame, \
+         relative to the hub's rigid rotation (planar beam: (0, w_j, 0))",
+        &["elements", NODE_AXES],
+    ),
+    (
+        ArrayKind::NodeRotationXyz,
+        "node_rotation_xyz",
+        Causality::Output,
+        "rad",
+        "Elastic rotation vectors [x, y, z] of the beam nodes j = 1..N (rows) in the hub \
+         frame, relative to the hub's rigid rotation (planar beam: (0, 0, w_j'))",
+        &["elements", NODE_AXES],
+    ),
 ];
+
+/// The name of the fixed dimension 3 of the nodal vector arrays (a `<Dimension start="3">`).
+pub const NODE_AXES: &str = "3";
 
 /// The display unit of a variable: degrees on angles, millimetres on deflections.
 fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
@@ -178,6 +208,21 @@ fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
         "m" if name.contains("deflection") => Some("mm"),
         _ => None,
     }
+}
+
+impl Var3 {
+    /// The start value of a String variable.
+    pub fn start_text(&self) -> Option<&'static str> {
+        match self.source {
+            Source::Scalar(row) => row.start_text(),
+            _ => None,
+        }
+    }
+}
+
+/// A dimension's fixed size, when it is a number rather than a structural parameter.
+pub fn fixed_dimension(d: &str) -> Option<usize> {
+    d.parse().ok()
 }
 
 /// Whether the parameter named `name` sizes an array.
@@ -192,6 +237,7 @@ fn scalar(v: &'static Variable) -> Var3 {
         VarType::Boolean => Type::Boolean,
         VarType::Integer if structural => Type::UInt64,
         VarType::Integer => Type::UInt32,
+        VarType::String => Type::String,
     };
     Var3 {
         name: v.name,
@@ -307,6 +353,23 @@ pub fn array_values(kind: ArrayKind, sim: &mut Simulator) -> Vec<f64> {
             .take(modes)
             .flat_map(|s| node_deflections(s))
             .collect(),
+        ArrayKind::NodeDisplacement | ArrayKind::NodeRotationXyz => {
+            let displacement = kind == ArrayKind::NodeDisplacement;
+            match sim.node_motion() {
+                Some((u, r)) => if displacement { u } else { r }
+                    .into_iter()
+                    .flatten()
+                    .collect(),
+                None => {
+                    let q = &sim.state().q;
+                    if displacement {
+                        node_deflections(q).flat_map(|w| [0.0, w, 0.0]).collect()
+                    } else {
+                        node_rotations(q).flat_map(|w| [0.0, 0.0, w]).collect()
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -334,7 +397,7 @@ mod tests {
         assert_eq!(by_name3("tip_deflection").unwrap().display_unit, Some("mm"));
         assert_eq!(by_name3("L").unwrap().display_unit, None);
         for v in t {
-            for d in v.dims {
+            for d in v.dims.iter().filter(|d| fixed_dimension(d).is_none()) {
                 let p = by_name3(d).unwrap();
                 assert_eq!(p.causality, Causality3::StructuralParameter, "{d}");
                 assert_eq!(p.ty, Type::UInt64);

@@ -6,7 +6,10 @@
 //!
 //! The instance is physics-free: parameters live in a [`Params`], the dynamics in a
 //! [`Simulator`], and every value reference is resolved through [`crate::fmi::variables`].
+//! The beam is the planar one of the parameters or the spatial one of `beam_file`
+//! ([`beam`]).
 
+mod beam;
 mod cached;
 mod mode;
 mod serialized;
@@ -19,10 +22,13 @@ use crate::fmi::variables::{Access, Causality, VarType, Variable, by_vr};
 use crate::physics::friction::TransitionKind;
 use crate::physics::params::{PARAMS, Params};
 use crate::physics::simulator::{Inputs, SimError, Simulator};
+pub use beam::resource_dir_from_uri;
+use beam::{BeamChoice, checked_simulator};
 use cached::Cached;
 pub use mode::Mode;
 pub use serialized::FORMAT_VERSION;
 pub use snapshot::{Experiment, Snapshot};
+use std::path::PathBuf;
 
 /// Parameters equal bit for bit (a simulator built from one serves the other).
 fn same_params(a: &Params, b: &Params) -> bool {
@@ -34,13 +40,6 @@ fn same_params(a: &Params, b: &Params) -> bool {
 /// A simulator error as an fmi2Error message.
 fn sim_failure(e: SimError) -> Failure {
     error(e.to_string())
-}
-
-/// A simulator for `params`; the core refuses parameters whose initial state is not finite
-/// (in range one by one but extreme together, e.g. a Hertz stiffness of 1e300), so
-/// fmi2ExitInitializationMode refuses them too.
-fn checked_simulator(params: &Params) -> Result<Simulator, Failure> {
-    Simulator::new(params.clone()).map_err(sim_failure)
 }
 
 /// Tolerance for matching a master's communication point with the FMU time.
@@ -60,8 +59,13 @@ fn not_settable(var: &Variable, stepping: bool) -> Option<Failure> {
              (ExitInitializationMode)",
             info.name
         ))),
-        Access::Param(_) | Access::Input { .. } => None,
-        Access::Output(_) | Access::Derived(_) => {
+        Access::BeamFile if stepping => Some(error(format!(
+            "parameter {} has variability \"fixed\": it cannot change after initialization \
+             (ExitInitializationMode)",
+            var.name
+        ))),
+        Access::Param(_) | Access::Input { .. } | Access::BeamFile => None,
+        Access::Output(_) | Access::Spatial(_) | Access::Derived(_) => {
             let what = if var.causality == Causality::Output {
                 "an output"
             } else {
@@ -98,6 +102,11 @@ pub struct Instance {
     /// Set when a panic interrupted a call: the simulator's caches may be inconsistent, so
     /// the next fmi2SetFMUstate rebuilds it instead of reusing it.
     poisoned: bool,
+    /// `beam_file` and the beam it names.
+    beam: BeamChoice,
+    /// The FMU's resources directory, where a relative `beam_file` is looked up (None: the
+    /// master gave no usable location; not part of the FMU state).
+    resources: Option<PathBuf>,
     /// Which ignored inputs have been named in a warning already (once per instance; not
     /// part of the FMU state).
     warned: IgnoredInputs,
@@ -118,11 +127,20 @@ impl Instance {
             experiment: s.experiment,
             time: s.time,
             sim: None,
+            beam: BeamChoice::default(),
+            resources: None,
             poisoned: false,
             warned: IgnoredInputs::default(),
             #[cfg(any(test, feature = "fault-injection"))]
             panic_in: None,
         }
+    }
+
+    /// The instance with the FMU's resources directory `dir` (from fmuResourceLocation or
+    /// resourcePath).
+    pub fn with_resources(mut self, dir: Option<PathBuf>) -> Self {
+        self.resources = dir;
+        self
     }
 
     /// The state-machine state.
@@ -191,7 +209,7 @@ impl Instance {
     pub fn exit_initialization_mode(&mut self) -> Result<Status, Failure> {
         let mut sim = match self.sim.take() {
             Some(cached) => cached.into_inner(),
-            None => checked_simulator(&self.params)?,
+            None => checked_simulator(&self.params, &mut self.beam, self.resources.as_deref())?,
         };
         self.log_warnings(&mut sim, "ExitInitializationMode");
         self.time = self.experiment.start_time;
@@ -283,7 +301,8 @@ impl Instance {
     /// it is built from the current parameters on first use.
     fn simulator(&mut self) -> Result<&mut Cached, Failure> {
         if self.sim.is_none() {
-            self.sim = Some(Cached::new(checked_simulator(&self.params)?));
+            let sim = checked_simulator(&self.params, &mut self.beam, self.resources.as_deref())?;
+            self.sim = Some(Cached::new(sim));
         }
         self.sim
             .as_mut()
@@ -304,7 +323,9 @@ impl Instance {
                 Access::Param(info) => (info.get)(&self.params),
                 Access::Input { get, .. } => get(&self.inputs),
                 Access::Output(get) => get(&self.simulator()?.outputs()),
+                Access::Spatial(get) => get(&self.simulator()?.get().spatial_outputs()),
                 Access::Derived(get) => get(&self.simulator()?.get().derived()),
+                Access::BeamFile => return Err(error(format!("{} is a String", var.name))),
             };
             put(i, x);
         }
@@ -330,15 +351,8 @@ impl Instance {
         ty: VarType,
         value: impl Fn(usize) -> f64,
     ) -> Result<Status, Failure> {
+        let vars = self.settable(vrs, ty)?;
         let stepping = self.mode == Mode::StepComplete;
-        let mut vars = Vec::with_capacity(vrs.len());
-        for &vr in vrs {
-            let var = Self::variable(vr, ty)?;
-            if let Some(f) = not_settable(var, stepping) {
-                return Err(f);
-            }
-            vars.push(var);
-        }
         let mut params = self.params.clone();
         let mut inputs = self.inputs;
         let mut params_changed = false;
@@ -360,8 +374,8 @@ impl Instance {
                     }
                     put(&mut inputs, x);
                 }
-                Access::Output(_) | Access::Derived(_) => {
-                    return Err(error(format!("{} cannot be set", var.name)));
+                Access::Output(_) | Access::Spatial(_) | Access::Derived(_) | Access::BeamFile => {
+                    return Err(error(format!("{} cannot be set as a number", var.name)));
                 }
             }
         }
@@ -399,20 +413,19 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// Rejects any value reference: the FMU has no String variables.
-    pub fn no_strings(vrs: &[u32]) -> Result<Status, Failure> {
-        match vrs.first() {
-            None => Ok(Status::Ok),
-            Some(&vr) => Err(match by_vr(vr) {
-                Some(v) => error(format!(
-                    "value reference {vr} ({}) is a {:?} variable; the FMU has no String variables",
-                    v.name, v.ty
-                )),
-                None => error(format!(
-                    "unknown value reference {vr}; the FMU has no String variables"
-                )),
-            }),
+    /// The rows of `vrs`, each of type `ty` and settable now (the first pass of
+    /// [`Instance::set`] and [`Instance::set_text`]).
+    fn settable(&self, vrs: &[u32], ty: VarType) -> Result<Vec<&'static Variable>, Failure> {
+        let stepping = self.mode == Mode::StepComplete;
+        let mut vars = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let var = Self::variable(vr, ty)?;
+            if let Some(f) = not_settable(var, stepping) {
+                return Err(f);
+            }
+            vars.push(var);
         }
+        Ok(vars)
     }
 
     /// fmi2DoStep: advances from `t` (which must match the FMU time up to round-off) by `h`
@@ -563,6 +576,12 @@ impl Instance {
             inputs: self.inputs,
             experiment: self.experiment,
             time: self.time,
+            beam_file: self.beam.file().to_string_lossy().into_owned(),
+            beam: if before {
+                None
+            } else {
+                self.beam.digest().map(str::to_string)
+            },
             sim_state: if before {
                 None
             } else {
@@ -575,6 +594,7 @@ impl Instance {
     /// reused when its parameters equal the snapshot's bit for bit, rebuilt otherwise.
     pub fn restore(&mut self, snap: &Snapshot) -> Result<Status, Failure> {
         snap.check().map_err(error)?;
+        let beam = self.beam_of(snap)?;
         let poisoned = self.poisoned;
         let sim = match &snap.sim_state {
             None => None,
@@ -592,7 +612,8 @@ impl Instance {
                         self.sim.take()
                     }
                     None => {
-                        let mut sim = Simulator::new(snap.params.clone()).map_err(sim_failure)?;
+                        let mut beam = beam.clone();
+                        let mut sim = checked_simulator(&snap.params, &mut beam, None)?;
                         sim.set_state(state.clone()).map_err(sim_failure)?;
                         Some(Cached::new(sim))
                     }
@@ -600,6 +621,7 @@ impl Instance {
             }
         };
         self.sim = sim;
+        self.beam = beam;
         self.poisoned = false;
         self.mode = snap.mode;
         self.params = snap.params.clone();

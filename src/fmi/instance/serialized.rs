@@ -11,9 +11,9 @@
 //! - Reading checks every value: each parameter against its range, each input finite (a
 //!   Boolean 0 or 1), and then the relations between the fields ([`Snapshot::check`]).
 //!
-//! Version 1 (before) wrote q, v, a next to the modal coordinates and filled missing
-//! parameters, the modal coordinates and the optional values with defaults; its states are
-//! refused with a message that names both versions.
+//! Version 1 wrote q, v, a next to the modal coordinates and filled missing parameters, the
+//! modal coordinates and the optional values with defaults; version 2 had no `beam_file` and
+//! `beam`. Their states are refused with a message that names both versions.
 
 use super::{Experiment, Mode, Snapshot};
 use crate::physics::friction::Transition;
@@ -24,7 +24,7 @@ use serde::{Deserialize, Deserializer, Serialize};
 use std::collections::BTreeMap;
 
 /// The version of the serialized payload; bump it when this form changes.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 /// Deserializes an `Option` whose key must be present (`null` for `None`): with
 /// `deserialize_with`, serde refuses a missing key instead of reading it as `None`.
@@ -45,6 +45,11 @@ pub struct SnapshotForm {
     inputs: BTreeMap<String, f64>,
     experiment: Experiment,
     time: f64,
+    /// The String parameter `beam_file`.
+    beam_file: String,
+    /// The beam file's digest while simulating a spatial beam.
+    #[serde(deserialize_with = "present")]
+    beam: Option<String>,
     #[serde(deserialize_with = "present")]
     sim_state: Option<SimStateForm>,
 }
@@ -156,6 +161,8 @@ impl From<Snapshot> for SnapshotForm {
             inputs,
             experiment: s.experiment,
             time: s.time,
+            beam_file: s.beam_file,
+            beam: s.beam,
             sim_state: s.sim_state.map(SimStateForm::from),
         }
     }
@@ -218,6 +225,8 @@ impl TryFrom<SnapshotForm> for Snapshot {
             inputs,
             experiment: f.experiment,
             time: f.time,
+            beam_file: f.beam_file,
+            beam: f.beam,
             sim_state: f.sim_state.map(State::from),
         };
         snapshot.check()?;

@@ -73,6 +73,12 @@ pub struct Snapshot {
     pub experiment: Experiment,
     /// FMU time (s).
     pub time: f64,
+    /// The String parameter `beam_file` ("" for the planar beam).
+    pub beam_file: String,
+    /// The digest of the beam file's bytes the simulator state belongs to, while simulating a
+    /// spatial beam (None before the simulation and for the planar beam): a restore checks it
+    /// against the instance's beam.
+    pub beam: Option<String>,
     /// The simulator's state, from fmi2ExitInitializationMode on; before that the state is
     /// the impact's initial state, fully determined by `params`. Its beam is in q, v, a, or
     /// in the modal coordinates, or both (then they agree: the FMU's own states); a
@@ -93,6 +99,8 @@ impl Snapshot {
                 stop_time: None,
             },
             time: 0.0,
+            beam_file: String::new(),
+            beam: None,
             sim_state: None,
         }
     }
@@ -128,6 +136,29 @@ impl Snapshot {
                 return Err(format!("input {} = {x} is not finite", input.name));
             }
         }
+        let spatial = self.sim_state.is_some() && !self.beam_file.is_empty();
+        if self.beam.is_some() != spatial {
+            return Err(format!(
+                "an FMU state {} a beam digest: it has one exactly while simulating a beam file \
+                 (beam_file = {:?}, {})",
+                if self.beam.is_some() {
+                    "holds"
+                } else {
+                    "lacks"
+                },
+                self.beam_file,
+                if self.sim_state.is_some() {
+                    "simulating"
+                } else {
+                    "not simulating"
+                }
+            ));
+        }
+        if let Some(d) = &self.beam
+            && !(d.len() == 16 && d.bytes().all(|b| b.is_ascii_hexdigit()))
+        {
+            return Err(format!("beam = {d:?} is not a digest of 16 hex digits"));
+        }
         if !self.time.is_finite() {
             return Err(format!("time = {:?} is not finite", self.time));
         }
@@ -140,7 +171,7 @@ impl Snapshot {
             }
             None => {}
             Some(st) => {
-                check_sim_state(st, self.params.elements)?;
+                check_sim_state(st, self.params.elements, spatial)?;
                 self.time_matches(st)?;
             }
         }
@@ -175,11 +206,12 @@ impl Snapshot {
 }
 
 /// Whether a simulator state is complete and agrees with itself: finite values; a slip
-/// direction of +-1; the beam in q, v, a of 2 `elements` DOFs each, or in modal coordinates
-/// alone (q, v, a empty), or both; a time >= 0; a stuck hub at rest; the stick/slip
+/// direction of +-1; the beam in q, v, a of 2 `elements` DOFs each (for a `spatial` beam of
+/// the same multiple of `elements` each: the simulator checks the number), or in modal
+/// coordinates alone (q, v, a empty), or both; a time >= 0; a stuck hub at rest; the stick/slip
 /// transitions and impacts in time order within the run, the last transition saying
 /// whether the hub is stuck; and the impacts' energies summing to `impact_energy`.
-fn check_sim_state(st: &State, elements: u32) -> Result<(), String> {
+fn check_sim_state(st: &State, elements: u32, spatial: bool) -> Result<(), String> {
     if !st.is_finite() {
         return Err("the simulator state holds non-finite values".into());
     }
@@ -189,10 +221,15 @@ fn check_sim_state(st: &State, elements: u32) -> Result<(), String> {
             st.slip_dir
         ));
     }
-    let nb = 2 * elements as usize;
     let lengths = [st.q.len(), st.v.len(), st.a.len()];
+    let nb = if spatial {
+        lengths[0]
+    } else {
+        2 * elements as usize
+    };
+    let per_node = nb > 0 && nb % (elements as usize).max(1) == 0;
     let modal_only = lengths == [0; 3] && !st.modal.is_empty();
-    if !(modal_only || lengths == [nb; 3]) {
+    if !(modal_only || (lengths == [nb; 3] && per_node)) {
         return Err(format!(
             "an FMU state with elements = {elements} must hold {nb} beam DOFs, not {}/{}/{}",
             lengths[0], lengths[1], lengths[2]

@@ -63,7 +63,7 @@ pub use values::*;
 use super::instance::{Instance, Options, Snapshot, mask};
 use super::model_description::instantiation_token;
 use crate::fmi::ffi::{
-    Outcome, States, Tagged, c_str, guarded, out, slice, slice_mut, state_passed_itself,
+    Outcome, States, Tagged, c_str, guarded, out, slice, slice_mut, state_passed_itself, texts,
 };
 use crate::fmi::logging::{Failure, Logger, Status, error};
 use crate::fmi::serialize::Codec;
@@ -267,7 +267,8 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 /// fmi3InstantiateCoSimulation: a new instance, or NULL (after a log line) when the instance
 /// name is NULL or empty, the instantiation token is NULL or does not match this binary, or
 /// intermediate variables are required (providesIntermediateUpdate="false"). `logMessage`
-/// may be NULL (nothing is logged then); `resourcePath` is not needed; the
+/// may be NULL (nothing is logged then); `resourcePath` (NULL or a directory) is where a
+/// relative `beam_file` is looked up; the
 /// intermediate-update callback is never called.
 ///
 /// # Safety
@@ -287,12 +288,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: fmi3LogMessageCallback,
     intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    let _ = (
-        resourcePath,
-        visible,
-        intermediateUpdate,
-        requiredIntermediateVariables,
-    );
+    let _ = (visible, intermediateUpdate, requiredIntermediateVariables);
     const F: &str = "fmi3InstantiateCoSimulation";
     let mut made: Option<fmi3Instance> = None;
     let outcome = guarded(|| {
@@ -332,7 +328,13 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             early_return_allowed: earlyReturnAllowed,
         };
         let comp = Component {
-            instance: Instance::new(log, options),
+            // SAFETY: per the contract, the path is NULL or NUL-terminated.
+            instance: Instance::new(log, options).with_resources(
+                unsafe { c_str(resourcePath) }
+                    .and_then(|p| p.to_str().ok())
+                    .filter(|p| !p.is_empty())
+                    .map(std::path::PathBuf::from),
+            ),
             states: States::default(),
         };
         comp.instance.log().trace(|| F.into());

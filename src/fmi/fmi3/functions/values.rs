@@ -1,4 +1,4 @@
-//! fmi3Get{VariableType} and fmi3Set{VariableType}: the types the FMU has variables of (Float64, UInt32, UInt64, Boolean) and the others (only empty calls succeed).
+//! fmi3Get{VariableType} and fmi3Set{VariableType}: the types the FMU has variables of (Float64, UInt32, UInt64, Boolean, String) and the others (only empty calls succeed).
 //!
 //! # Safety (all functions)
 //!
@@ -104,7 +104,15 @@ no_variables!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, "Int16");
 no_variables!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16");
 no_variables!(fmi3GetInt32, fmi3SetInt32, fmi3Int32, "Int32");
 no_variables!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64");
-no_variables!(fmi3GetString, fmi3SetString, fmi3String, "String");
+accessors!(
+    fmi3GetString,
+    fmi3SetString,
+    fmi3String,
+    "the String parameter beam_file (a text got stays valid until the next call on the \
+     instance; a text set must be non-NULL and UTF-8).",
+    |inst, vrs, out| inst.get_text(vrs, out),
+    |inst, vrs, vals| inst.set_text(vrs, &texts(vals.as_ptr(), vals.len(), "values")?)
+);
 
 fmi3_function! {
     /// fmi3GetBinary: the FMU has no Binary variables (only `nValueReferences = 0` succeeds).

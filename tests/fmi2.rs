@@ -1,5 +1,5 @@
 //! The FMI 2.0 interface's tests, one binary: the C-ABI master (fmi_master), the bad-input
-//! matrix (fmi_robustness), FMU states (fmi_state), the fuzz driver's smoke run and corpus
+//! matrix (fmi_robustness), FMU states (fmi_state), the spatial beam (fmi_spatial), the fuzz driver's smoke run and corpus
 //! replay (fmi_fuzz_smoke, fuzz_regressions), the modelDescription (model_description) and
 //! the packaged FMU's binaries (platforms). Each module is one file beside this one; `cargo
 //! test --release --test fmi2 fmi_master::` runs one of them. The tests that need a process
@@ -21,6 +21,8 @@ mod fmi_fuzz_smoke;
 mod fmi_master;
 #[path = "fmi_robustness.rs"]
 mod fmi_robustness;
+#[path = "fmi_spatial.rs"]
+mod fmi_spatial;
 #[path = "fmi_state.rs"]
 mod fmi_state;
 #[path = "fuzz_regressions.rs"]

@@ -13,12 +13,12 @@ use std::ffi::{CStr, CString, c_void};
 use std::ptr;
 use std::sync::OnceLock;
 
-const OK: fmi3Status = fmi3Status_fmi3OK;
+pub(crate) const OK: fmi3Status = fmi3Status_fmi3OK;
 const WARNING: fmi3Status = fmi3Status_fmi3Warning;
 const DISCARD: fmi3Status = fmi3Status_fmi3Discard;
-const ERROR: fmi3Status = fmi3Status_fmi3Error;
+pub(crate) const ERROR: fmi3Status = fmi3Status_fmi3Error;
 
-fn fmu() -> &'static Fmi3Binding {
+pub(crate) fn fmu() -> &'static Fmi3Binding {
     static FMU: OnceLock<Fmi3Binding> = OnceLock::new();
     FMU.get_or_init(|| {
         let path = abi::library_path();
@@ -33,21 +33,21 @@ fn fmu() -> &'static Fmi3Binding {
 
 /// One instance with its collecting logger.
 #[derive(Debug)]
-struct Inst {
-    c: fmi3Instance,
+pub(crate) struct Inst {
+    pub(crate) c: fmi3Instance,
     log: Box<Sink>,
 }
 
 unsafe impl Send for Inst {}
 
 impl Inst {
-    fn new(event_mode: bool, early_return: bool) -> Inst {
+    pub(crate) fn new(event_mode: bool, early_return: bool) -> Inst {
         Self::try_new(c"t", instantiation_token(), event_mode, early_return).expect("instance")
     }
 
     /// An instance that logs its errors and warnings (category logStatusError): instantiated
     /// with loggingOn = true, then logEvents and logAll switched off.
-    fn try_new(
+    pub(crate) fn try_new(
         name: &CStr,
         token: &str,
         event_mode: bool,
@@ -63,7 +63,7 @@ impl Inst {
         Ok(i)
     }
 
-    fn try_new_logging(
+    pub(crate) fn try_new_logging(
         name: &CStr,
         token: &str,
         event_mode: bool,
@@ -96,15 +96,15 @@ impl Inst {
         }
     }
 
-    fn logs(&self) -> Vec<(fmi3Status, String)> {
+    pub(crate) fn logs(&self) -> Vec<(fmi3Status, String)> {
         self.log.lock().unwrap().clone()
     }
 
-    fn clear(&self) {
+    pub(crate) fn clear(&self) {
         self.log.lock().unwrap().clear();
     }
 
-    fn start(&self) {
+    pub(crate) fn start(&self) {
         unsafe {
             assert_eq!(
                 f().fmi3EnterInitializationMode.as_ref().unwrap()(
@@ -116,7 +116,7 @@ impl Inst {
         }
     }
 
-    fn get(&self, names: &[&str]) -> Vec<f64> {
+    pub(crate) fn get(&self, names: &[&str]) -> Vec<f64> {
         let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
         let mut out = vec![0.0; vrs.len()];
         let st = unsafe {
@@ -132,13 +132,13 @@ impl Inst {
         out
     }
 
-    fn set(&self, name: &str, x: f64) -> fmi3Status {
+    pub(crate) fn set(&self, name: &str, x: f64) -> fmi3Status {
         let v = vr(name);
         unsafe { f().fmi3SetFloat64.as_ref().unwrap()(self.c, &v, 1, &x, 1) }
     }
 
     /// fmi3DoStep: (status, eventHandlingNeeded, earlyReturn, lastSuccessfulTime).
-    fn step(&self, t: f64, h: f64) -> (fmi3Status, bool, bool, f64) {
+    pub(crate) fn step(&self, t: f64, h: f64) -> (fmi3Status, bool, bool, f64) {
         let (mut event, mut term, mut early, mut last) = (false, true, true, f64::NAN);
         let st = unsafe {
             f().fmi3DoStep.as_ref().unwrap()(
@@ -151,7 +151,7 @@ impl Inst {
         (st, event, early, last)
     }
 
-    fn outputs(&self) -> Vec<u64> {
+    pub(crate) fn outputs(&self) -> Vec<u64> {
         let names: Vec<&str> = variables3()
             .iter()
             .filter(|v| {
@@ -162,7 +162,7 @@ impl Inst {
         self.get(&names).iter().map(|x| x.to_bits()).collect()
     }
 
-    fn get_state(&self) -> fmi3FMUState {
+    pub(crate) fn get_state(&self) -> fmi3FMUState {
         let mut s: fmi3FMUState = ptr::null_mut();
         assert_eq!(
             unsafe { f().fmi3GetFMUState.as_ref().unwrap()(self.c, &mut s) },
@@ -171,7 +171,7 @@ impl Inst {
         s
     }
 
-    fn serialize(&self, s: fmi3FMUState) -> Vec<u8> {
+    pub(crate) fn serialize(&self, s: fmi3FMUState) -> Vec<u8> {
         let mut n = 0usize;
         unsafe {
             assert_eq!(
@@ -187,7 +187,7 @@ impl Inst {
         }
     }
 
-    fn deserialize(&self, b: &[u8]) -> Result<fmi3FMUState, fmi3Status> {
+    pub(crate) fn deserialize(&self, b: &[u8]) -> Result<fmi3FMUState, fmi3Status> {
         let mut s: fmi3FMUState = ptr::null_mut();
         let st = unsafe {
             f().fmi3DeserializeFMUState.as_ref().unwrap()(self.c, b.as_ptr(), b.len(), &mut s)
@@ -195,7 +195,7 @@ impl Inst {
         if st == OK { Ok(s) } else { Err(st) }
     }
 
-    fn free_state(&self, mut s: fmi3FMUState) {
+    pub(crate) fn free_state(&self, mut s: fmi3FMUState) {
         assert_eq!(
             unsafe { f().fmi3FreeFMUState.as_ref().unwrap()(self.c, &mut s) },
             OK
@@ -210,11 +210,11 @@ impl Drop for Inst {
     }
 }
 
-fn f() -> &'static Fmi3Binding {
+pub(crate) fn f() -> &'static Fmi3Binding {
     fmu()
 }
 
-fn vr(name: &str) -> u32 {
+pub(crate) fn vr(name: &str) -> u32 {
     by_name3(name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .vr
@@ -447,8 +447,34 @@ fn bad_inputs() -> Vec<Case> {
         v.push(case("GetInt32 empty", OK, |i| {
             f().fmi3GetInt32.as_ref().unwrap()(i.c, ptr::null(), 0, ptr::null_mut(), 0)
         }));
-        v.push(case("GetString any vr", ERROR, move |i| {
+        v.push(case("GetString wrong type", ERROR, move |i| {
             f().fmi3GetString.as_ref().unwrap()(i.c, &hub, 1, &mut ptr::null(), 1)
+        }));
+        let bf = vr("beam_file");
+        v.push(case("GetString NULL values", ERROR, move |i| {
+            f().fmi3GetString.as_ref().unwrap()(i.c, &bf, 1, ptr::null_mut(), 1)
+        }));
+        v.push(case("GetString nValues", ERROR, move |i| {
+            f().fmi3GetString.as_ref().unwrap()(i.c, &bf, 1, [ptr::null(); 2].as_mut_ptr(), 2)
+        }));
+        v.push(case("GetString beam_file", OK, move |i| {
+            let mut p = ptr::null();
+            let st = f().fmi3GetString.as_ref().unwrap()(i.c, &bf, 1, &mut p, 1);
+            assert_eq!(CStr::from_ptr(p), c"");
+            st
+        }));
+        v.push(case("SetString NULL string", ERROR, move |i| {
+            f().fmi3SetString.as_ref().unwrap()(i.c, &bf, 1, [ptr::null()].as_ptr(), 1)
+        }));
+        v.push(case(
+            "SetString fixed after initialization",
+            ERROR,
+            move |i| {
+                f().fmi3SetString.as_ref().unwrap()(i.c, &bf, 1, [c"a.json".as_ptr()].as_ptr(), 1)
+            },
+        ));
+        v.push(case("SetString wrong type", ERROR, move |i| {
+            f().fmi3SetString.as_ref().unwrap()(i.c, &l, 1, [c"a.json".as_ptr()].as_ptr(), 1)
         }));
         v.push(case("GetBinary any vr", ERROR, move |i| {
             f().fmi3GetBinary.as_ref().unwrap()(i.c, &hub, 1, &mut 0, &mut ptr::null(), 1)

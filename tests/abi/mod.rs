@@ -220,6 +220,22 @@ pub fn try_instantiate_logging(
     guid: &str,
     logging_on: bool,
 ) -> Result<Inst, Vec<Logged>> {
+    instantiate_with(name, ty, guid, logging_on, c"file:///nonexistent/resources")
+}
+
+/// [`instantiate`] with fmuResourceLocation = `uri`.
+pub fn instantiate_at(uri: &CStr) -> Inst {
+    instantiate_with(Some(c"arm"), fmi2Type_fmi2CoSimulation, guid(), false, uri)
+        .expect("instantiate")
+}
+
+fn instantiate_with(
+    name: Option<&CStr>,
+    ty: fmi2Type,
+    guid: &str,
+    logging_on: bool,
+    resources: &CStr,
+) -> Result<Inst, Vec<Logged>> {
     let log: Box<Sink> = Box::new(Mutex::new(Vec::new()));
     let cb = callbacks(&log);
     let guid = CString::new(guid).unwrap();
@@ -229,7 +245,7 @@ pub fn try_instantiate_logging(
             name.map_or(ptr::null(), CStr::as_ptr),
             ty,
             guid.as_ptr(),
-            c"file:///nonexistent/resources".as_ptr(),
+            resources.as_ptr(),
             &cb,
             fmi2False as fmi2Boolean,
             fmi2Boolean::from(logging_on),
@@ -314,6 +330,23 @@ impl Inst {
 
     pub fn set_bool(&self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
         unsafe { fmu().fmi2SetBoolean(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+
+    pub fn set_string(&self, vrs: &[u32], vals: &[&CStr]) -> fmi2Status {
+        let p: Vec<*const c_char> = vals.iter().map(|s| s.as_ptr()).collect();
+        unsafe { fmu().fmi2SetString(self.c, vrs.as_ptr(), vrs.len(), p.as_ptr()) }
+    }
+
+    pub fn get_string(&self, vrs: &[u32]) -> Result<Vec<String>, fmi2Status> {
+        let mut p = vec![ptr::null(); vrs.len()];
+        let s = unsafe { fmu().fmi2GetString(self.c, vrs.as_ptr(), vrs.len(), p.as_mut_ptr()) };
+        if s != OK {
+            return Err(s);
+        }
+        // SAFETY: the FMU's strings, valid until the next call on the instance.
+        Ok(p.iter()
+            .map(|&x| unsafe { CStr::from_ptr(x) }.to_string_lossy().into_owned())
+            .collect())
     }
 
     pub fn get_real(&self, vrs: &[u32]) -> Result<Vec<f64>, fmi2Status> {

@@ -361,3 +361,21 @@ pub fn dense_form(a: &[f64], x: &[f64], y: &[f64]) -> f64 {
         .map(|i| x[i] * (0..n).map(|k| a[i * n + k] * y[k]).sum::<f64>())
         .sum()
 }
+
+/// Column `c` of the rows `b` equals that of `a` within 1e-9 of its scale over `a` (the
+/// largest magnitude), for every column `c` below `columns`; `names` name the columns.
+pub fn assert_within_scale(names: &[&str], a: &[Vec<f64>], b: &[Vec<f64>], columns: usize) {
+    assert_eq!(a.len(), b.len());
+    for c in 0..columns {
+        let scale = a.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+        for (x, y) in a.iter().zip(b) {
+            assert!(
+                (x[c] - y[c]).abs() <= 1e-9 * scale,
+                "{}: {} {}",
+                names[c],
+                x[c],
+                y[c]
+            );
+        }
+    }
+}

@@ -342,6 +342,14 @@ impl Instance {
                 }
                 Source::Array(kind) => {
                     let values = self.core.read_simulator(|sim| array_values(kind, sim))?;
+                    let n = self.size(v)?;
+                    if values.len() != n {
+                        return Err(error(format!(
+                            "{} holds {} values, not the {n} its dimensions give",
+                            v.name,
+                            values.len()
+                        )));
+                    }
                     for x in values {
                         out[at] = T::from_f64(x);
                         at += 1;

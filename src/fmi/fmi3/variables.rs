@@ -336,37 +336,50 @@ pub fn by_name3(name: &str) -> Option<&'static Var3> {
 /// simulator's parameters (its state's q, v, a are brought up to date first).
 pub fn array_values(kind: ArrayKind, sim: &mut Simulator) -> Vec<f64> {
     let modes = sim.params().impact_modes as usize;
-    match kind {
-        ArrayKind::NodeDeflection => node_deflections(&sim.state().q).collect(),
-        ArrayKind::NodeRotation => node_rotations(&sim.state().q).collect(),
-        ArrayKind::NaturalFrequencies => sim
+    let motion = sim.node_motion();
+    let q = &sim.state().q;
+    // the in-plane components (y displacement, z rotation in the hub frame) of the spatial
+    // beam's nodes are the planar beam's w_j and w_j'
+    let component = |vectors: &[[f64; 3]], axis: usize| -> Vec<f64> {
+        vectors.iter().map(|x| x[axis]).collect()
+    };
+    match (kind, &motion) {
+        (ArrayKind::NodeDeflection, None) => node_deflections(q).collect(),
+        (ArrayKind::NodeDeflection, Some((u, _))) => component(u, 1),
+        (ArrayKind::NodeRotation, None) => node_rotations(q).collect(),
+        (ArrayKind::NodeRotation, Some((_, r))) => component(r, 2),
+        (ArrayKind::NodeDisplacement, None) => {
+            node_deflections(q).flat_map(|w| [0.0, w, 0.0]).collect()
+        }
+        (ArrayKind::NodeRotationXyz, None) => {
+            node_rotations(q).flat_map(|w| [0.0, 0.0, w]).collect()
+        }
+        (ArrayKind::NodeDisplacement, Some((u, _))) => u.iter().flatten().copied().collect(),
+        (ArrayKind::NodeRotationXyz, Some((_, r))) => r.iter().flatten().copied().collect(),
+        (ArrayKind::NaturalFrequencies, _) => sim
             .clamped_modes()
             .omega
             .iter()
             .take(modes)
             .copied()
             .collect(),
-        ArrayKind::ModeShapes => sim
-            .clamped_modes()
-            .shapes
-            .iter()
-            .take(modes)
-            .flat_map(|s| node_deflections(s))
-            .collect(),
-        ArrayKind::NodeDisplacement | ArrayKind::NodeRotationXyz => {
-            let displacement = kind == ArrayKind::NodeDisplacement;
-            match sim.node_motion() {
-                Some((u, r)) => if displacement { u } else { r }
-                    .into_iter()
-                    .flatten()
-                    .collect(),
-                None => {
-                    let q = &sim.state().q;
-                    if displacement {
-                        node_deflections(q).flat_map(|w| [0.0, w, 0.0]).collect()
-                    } else {
-                        node_rotations(q).flat_map(|w| [0.0, 0.0, w]).collect()
-                    }
+        (ArrayKind::ModeShapes, _) => {
+            let shapes = sim.clamped_modes().shapes.iter().take(modes);
+            match &sim.model().spatial {
+                None => shapes.flat_map(|s| node_deflections(s)).collect(),
+                Some(parts) => {
+                    // node_motion is affine in q (it adds the sag): its value at q = 0 is
+                    // taken off, which leaves the mode's own displacements
+                    let zero = parts.node_motion(&vec![0.0; sim.model().nb()]).0;
+                    shapes
+                        .flat_map(|s| {
+                            let u = parts.node_motion(s).0;
+                            u.iter()
+                                .zip(&zero)
+                                .map(|(a, b)| a[1] - b[1])
+                                .collect::<Vec<_>>()
+                        })
+                        .collect()
                 }
             }
         }

@@ -1,8 +1,7 @@
 //! The FMI 3.0 interface's tests, one binary: the C ABI of the built library (fmi3_abi), the
 //! spatial beam (fmi3_spatial), the fuzz driver's smoke run (fmi3_fuzz_smoke) and the
 //! modelDescription (model_description_fmi3). Each module is one file beside this one; `cargo
-//! test --release
-//! --test fmi3 fmi3_abi::` runs one of them.
+//! test --release --test fmi3 fmi3_abi::` runs one of them.
 
 #[path = "abi/mod.rs"]
 mod abi;

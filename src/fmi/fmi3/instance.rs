@@ -448,7 +448,8 @@ impl Instance {
         Ok(())
     }
 
-    /// Rejects any value reference: the FMU has no String or Binary variables.
+    /// Rejects any value reference: the FMU has no variables of the type `what` (Binary and
+    /// the integer and Float32 types it does not use).
     pub fn none_of_type(vrs: &[u32], what: &str) -> Result<Status, Failure> {
         match vrs.first() {
             None => Ok(Status::Ok),

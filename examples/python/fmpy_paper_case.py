@@ -12,7 +12,10 @@ from fmpy import read_model_description, simulate_fmu
 
 def main(fmu, out, cli_csv=None):
     md = read_model_description(fmu)
-    names = [v.name for v in md.modelVariables if v.causality == "output"]
+    # the outputs of every beam, the CLI's columns; value references 250 to 299 are the spatial
+    # beam's outputs (docs/fmu.md, "The spatial beam"), zero here
+    names = [v.name for v in md.modelVariables
+             if v.causality == "output" and not 250 <= v.valueReference < 300]
     types = {v.name: v.type for v in md.modelVariables}
     res = simulate_fmu(fmu, start_time=0.0, stop_time=4.0, step_size=1e-3, output_interval=1e-3,
                        start_values={"impact_velocity": -1.95}, output=names)

@@ -57,9 +57,18 @@ def vrs(model_description):
     return {v.name: v.valueReference for v in model_description.modelVariables}
 
 
+# The spatial beam's outputs (value references 250 to 253, docs/fmu.md "The spatial beam"):
+# zero for the planar beam, and CSV columns of the CLI only for a beam file.
+SPATIAL_OUTPUTS = ["tip_flap_deflection", "tip_twist", "root_moment_flap", "root_torque"]
+
+
 @pytest.fixture(scope="session")
 def output_names(model_description):
-    return [v.name for v in model_description.modelVariables if v.causality == "output"]
+    """The outputs of every beam, in table order: the CLI's CSV columns after `time`."""
+    return [
+        v.name for v in model_description.modelVariables
+        if v.causality == "output" and v.name not in SPATIAL_OUTPUTS
+    ]
 
 
 # fmpy's C logger proxy keeps one process-wide pointer to the Python logger it forwards to,

@@ -92,7 +92,8 @@ def ecos_csv(fmu, tmp_path, names, steps=100):
     assert proc.returncode == 0, f"ecospy run failed (rc {proc.returncode}):\n{proc.stderr[-3000:]}"
     lines = out.read_text().splitlines()
     header = [h.strip() for h in lines[0].split(",")]
-    last = [float(x) for x in lines[-1].split(",")]
+    # numbers as floats; the String beam_file as its text
+    last = [x.strip() if h.endswith("[STR]") else float(x) for h, x in zip(header, lines[-1].split(","))]
     return dict(zip(header, last))
 
 
@@ -106,6 +107,7 @@ def test_ecos_with_the_fmi3_fmu_records_named_scalars_not_all_variables(cli_path
     subprocess.run([str(cli_path), "package", "--fmi", "3", "--out", str(fmu3)], check=True)
     everything = ecos_csv(fmu3, tmp_path, [])
     assert everything["arm::hub_angle[REAL]"] == 0.0 and everything["arm::L[REAL]"] == 0.0, everything
+    assert everything["arm::beam_file[STR]"] == ""
     names = ["hub_angle", "tip_deflection", "root_moment"]
     scalars = ecos_csv(fmu3, tmp_path, names)
     fmpy = simulate_fmu(str(fmu3), stop_time=0.1, output_interval=1e-3, output=names)

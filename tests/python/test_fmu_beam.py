@@ -13,9 +13,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import ROOT
-
-SPATIAL = ["tip_flap_deflection", "tip_twist", "root_moment_flap", "root_torque"]
+from conftest import ROOT, SPATIAL_OUTPUTS as SPATIAL
 
 
 @pytest.fixture(scope="session")
@@ -50,6 +48,7 @@ def test_packaged_beam_file_runs_with_fmpy(beam_fmus, version):
     beam_file = next(v for v in md.modelVariables if v.name == "beam_file")
     assert (beam_file.type, beam_file.causality, beam_file.variability) == ("String", "parameter", "fixed")
     assert beam_file.start == ""
+    assert [v.name for v in md.modelVariables if v.valueReference in range(250, 254)] == SPATIAL
     planar = run(path)
     spatial = run(path, beam_file="composite.json")
     for name in SPATIAL:

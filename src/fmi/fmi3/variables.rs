@@ -11,7 +11,9 @@
 //! hub is clamped to the rigid-body line, w = w' = 0, see [`crate::physics::beam`]), so
 //! their dimension is `elements` itself; `natural_frequencies` holds the first
 //! `impact_modes` clamped modes and `mode_shapes` (`impact_modes` x `elements`, row-major)
-//! their nodal deflections.
+//! their nodal deflections. `node_displacement` and `node_rotation_xyz` (`elements` x 3,
+//! row-major) hold the free nodes' displacement and rotation vectors in the hub frame
+//! ([`Simulator::node_motion`]); for the planar beam (0, w_j, 0) and (0, 0, w_j').
 
 use crate::fmi::variables::{Causality, Initial, VarType, Variability, Variable, variables};
 use crate::physics::beam::{node_deflections, node_rotations};
@@ -29,6 +31,8 @@ pub enum Type {
     UInt64,
     /// fmi3Boolean.
     Boolean,
+    /// fmi3String.
+    String,
 }
 
 impl Type {
@@ -39,6 +43,7 @@ impl Type {
             Type::UInt32 => "UInt32",
             Type::UInt64 => "UInt64",
             Type::Boolean => "Boolean",
+            Type::String => "String",
         }
     }
 }
@@ -79,6 +84,10 @@ pub enum ArrayKind {
     NaturalFrequencies,
     /// w_j of clamped mode k, row k (m per unit modal coordinate).
     ModeShapes,
+    /// The displacement [x, y, z] of node j = 1..N in the hub frame, row j (m).
+    NodeDisplacement,
+    /// The rotation vector [x, y, z] of node j = 1..N in the hub frame, row j (rad).
+    NodeRotationXyz,
 }
 
 /// Where a value comes from.
@@ -169,7 +178,28 @@ const ARRAYS: &[(ArrayKind, &str, Causality, &str, &str, &[&str])] = &[
          clamped modes (rows)",
         &["impact_modes", "elements"],
     ),
+    (
+        ArrayKind::NodeDisplacement,
+        "node_displacement",
+        Causality::Output,
+        "m",
+        "Elastic displacements [x, y, z] of the beam nodes j = 1..N (rows) in the hub frame, \
+         relative to the hub's rigid rotation (planar beam: (0, w_j, 0))",
+        &["elements", NODE_AXES],
+    ),
+    (
+        ArrayKind::NodeRotationXyz,
+        "node_rotation_xyz",
+        Causality::Output,
+        "rad",
+        "Elastic rotation vectors [x, y, z] of the beam nodes j = 1..N (rows) in the hub \
+         frame, relative to the hub's rigid rotation (planar beam: (0, 0, w_j'))",
+        &["elements", NODE_AXES],
+    ),
 ];
+
+/// The name of the fixed dimension 3 of the nodal vector arrays (a `<Dimension start="3">`).
+pub const NODE_AXES: &str = "3";
 
 /// The display unit of a variable: degrees on angles, millimetres on deflections.
 fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
@@ -178,6 +208,21 @@ fn display_unit(name: &str, unit: &str) -> Option<&'static str> {
         "m" if name.contains("deflection") => Some("mm"),
         _ => None,
     }
+}
+
+impl Var3 {
+    /// The start value of a String variable.
+    pub fn start_text(&self) -> Option<&'static str> {
+        match self.source {
+            Source::Scalar(row) => row.start_text(),
+            _ => None,
+        }
+    }
+}
+
+/// A dimension's fixed size, when it is a number rather than a structural parameter.
+pub fn fixed_dimension(d: &str) -> Option<usize> {
+    d.parse().ok()
 }
 
 /// Whether the parameter named `name` sizes an array.
@@ -192,6 +237,7 @@ fn scalar(v: &'static Variable) -> Var3 {
         VarType::Boolean => Type::Boolean,
         VarType::Integer if structural => Type::UInt64,
         VarType::Integer => Type::UInt32,
+        VarType::String => Type::String,
     };
     Var3 {
         name: v.name,
@@ -290,23 +336,53 @@ pub fn by_name3(name: &str) -> Option<&'static Var3> {
 /// simulator's parameters (its state's q, v, a are brought up to date first).
 pub fn array_values(kind: ArrayKind, sim: &mut Simulator) -> Vec<f64> {
     let modes = sim.params().impact_modes as usize;
-    match kind {
-        ArrayKind::NodeDeflection => node_deflections(&sim.state().q).collect(),
-        ArrayKind::NodeRotation => node_rotations(&sim.state().q).collect(),
-        ArrayKind::NaturalFrequencies => sim
+    let motion = sim.node_motion();
+    let q = &sim.state().q;
+    // the in-plane components (y displacement, z rotation in the hub frame) of the spatial
+    // beam's nodes are the planar beam's w_j and w_j'
+    let component = |vectors: &[[f64; 3]], axis: usize| -> Vec<f64> {
+        vectors.iter().map(|x| x[axis]).collect()
+    };
+    match (kind, &motion) {
+        (ArrayKind::NodeDeflection, None) => node_deflections(q).collect(),
+        (ArrayKind::NodeDeflection, Some((u, _))) => component(u, 1),
+        (ArrayKind::NodeRotation, None) => node_rotations(q).collect(),
+        (ArrayKind::NodeRotation, Some((_, r))) => component(r, 2),
+        (ArrayKind::NodeDisplacement, None) => {
+            node_deflections(q).flat_map(|w| [0.0, w, 0.0]).collect()
+        }
+        (ArrayKind::NodeRotationXyz, None) => {
+            node_rotations(q).flat_map(|w| [0.0, 0.0, w]).collect()
+        }
+        (ArrayKind::NodeDisplacement, Some((u, _))) => u.iter().flatten().copied().collect(),
+        (ArrayKind::NodeRotationXyz, Some((_, r))) => r.iter().flatten().copied().collect(),
+        (ArrayKind::NaturalFrequencies, _) => sim
             .clamped_modes()
             .omega
             .iter()
             .take(modes)
             .copied()
             .collect(),
-        ArrayKind::ModeShapes => sim
-            .clamped_modes()
-            .shapes
-            .iter()
-            .take(modes)
-            .flat_map(|s| node_deflections(s))
-            .collect(),
+        (ArrayKind::ModeShapes, _) => {
+            let shapes = sim.clamped_modes().shapes.iter().take(modes);
+            match &sim.model().spatial {
+                None => shapes.flat_map(|s| node_deflections(s)).collect(),
+                Some(parts) => {
+                    // node_motion is affine in q (it adds the sag): its value at q = 0 is
+                    // taken off, which leaves the mode's own displacements
+                    let zero = parts.node_motion(&vec![0.0; sim.model().nb()]).0;
+                    shapes
+                        .flat_map(|s| {
+                            let u = parts.node_motion(s).0;
+                            u.iter()
+                                .zip(&zero)
+                                .map(|(a, b)| a[1] - b[1])
+                                .collect::<Vec<_>>()
+                        })
+                        .collect()
+                }
+            }
+        }
     }
 }
 
@@ -334,7 +410,7 @@ mod tests {
         assert_eq!(by_name3("tip_deflection").unwrap().display_unit, Some("mm"));
         assert_eq!(by_name3("L").unwrap().display_unit, None);
         for v in t {
-            for d in v.dims {
+            for d in v.dims.iter().filter(|d| fixed_dimension(d).is_none()) {
                 let p = by_name3(d).unwrap();
                 assert_eq!(p.causality, Causality3::StructuralParameter, "{d}");
                 assert_eq!(p.ty, Type::UInt64);

@@ -168,12 +168,12 @@ impl<'a> CsvRows<'a> {
             header.push(',');
             header.push_str(name);
         }
-        let axes: &[&str] = if spatial { &["_x", "_y", "_z"] } else { &[""] };
-        for name in ["node_deflection", "node_rotation"] {
-            let name = match (spatial, name) {
-                (true, "node_deflection") => "node_displacement",
-                _ => name,
-            };
+        let (names, axes): ([&str; 2], &[&str]) = if spatial {
+            (["node_displacement", "node_rotation"], &["_x", "_y", "_z"])
+        } else {
+            (["node_deflection", "node_rotation"], &[""])
+        };
+        for name in names {
             for j in 1..=nodes {
                 for axis in axes {
                     header.push_str(&format!(",{name}_{j}{axis}"));

@@ -39,6 +39,7 @@ impl Simulator {
             }
             PhysicalStep::Band(m) => self.newmark.band_step(
                 dt,
+                &self.model,
                 m,
                 hub,
                 &mut s.q,

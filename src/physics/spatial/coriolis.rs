@@ -17,7 +17,7 @@
 //! of 12 N x 12 N.
 
 use super::mesh::Mesh;
-use super::modes::{SpatialModes, SpatialModesError, check_mesh, group_masses};
+use super::modes::{SpatialModes, SpatialModesError, check_mesh, group_masses, hub_coupling};
 use super::rotating::SpinMatrices;
 use crate::physics::modes::Hub;
 use faer::{Mat, c64};
@@ -44,10 +44,7 @@ pub fn modes_with_coriolis(
     let d_all = &spin.coriolis * (2.0 * omega);
     let free = |a: &DMatrix<f64>| a.view((6, 6), (nf, nf)).into_owned();
     let (mut m, mut k, mut d) = (free(&m_all), free(&k_all), free(&d_all));
-    let r = DVector::from_vec(mesh.hub_rotation());
-    let mr = &m_all * &r;
-    let m_jb = mr.rows(6, nf).into_owned();
-    let m_jj = hub_inertia + r.dot(&mr);
+    let (r, m_jb, m_jj) = hub_coupling(mesh, &m_all, hub_inertia);
     // g = (r^T D)^T on the beam DOFs
     let g = (d_all.transpose() * &r).rows(6, nf).into_owned();
     if hub == Hub::Free {

@@ -18,7 +18,7 @@
 //! and every output adds q_s back (see [`SpatialParts::sag`]).
 
 use super::element::Matrix12;
-use super::mesh::{Mesh, MeshError, Root, SpatialBeam, rotation12};
+use super::mesh::{Mesh, MeshError, Root, SpatialBeam, rotation6, rotation12};
 use super::modes::{MAX_ELEMENTS, SpatialModesError, modes as spatial_modes};
 use crate::physics::beam::{BeamModel, Element};
 use crate::physics::linalg::SymBand;
@@ -239,29 +239,22 @@ pub fn beam_model(beam: &SpatialBeam, p: &Params) -> Result<BeamModel, FloatingE
     let tip_axes = Matrix3::from_columns(&[e_r, Vector3::z().cross(&e_r), Vector3::z()]);
     let nb = 6 * n_el;
     // the tip node's DOFs in its axes: d_hub = P d
-    let mut p_tip = Matrix6::zeros();
-    p_tip.fixed_view_mut::<3, 3>(0, 0).copy_from(&tip_axes);
-    p_tip.fixed_view_mut::<3, 3>(3, 3).copy_from(&tip_axes);
+    let p_tip = rotation6(&tip_axes);
     let gravity = Vector6::new(0.0, 0.0, -p.gravity, 0.0, 0.0, 0.0);
     let mut m_bb = SymBand::zeros(nb, KD_SPATIAL);
     let mut k_bb = SymBand::zeros(nb, KD_SPATIAL);
     let mut m_jb = vec![0.0; nb];
     let mut f_g = vec![0.0; nb];
     let mut m_jj = p.hub_inertia;
-    // node `i`'s block of a 12x12 (or 6x6) matrix in the hub frame, in the DOF axes
-    let to_dofs = |i: usize, m: &Matrix6<f64>, j: usize| -> Matrix6<f64> {
-        let pi = if i == n_el {
+    // node `i`'s DOF axes, and its block of a 12x12 (or 6x6) matrix in the DOF axes
+    let axes = |i: usize| {
+        if i == n_el {
             p_tip
         } else {
             Matrix6::identity()
-        };
-        let pj = if j == n_el {
-            p_tip
-        } else {
-            Matrix6::identity()
-        };
-        pi.transpose() * m * pj
+        }
     };
+    let to_dofs = |i: usize, m: &Matrix6<f64>, j: usize| axes(i).transpose() * m * axes(j);
     let mut add_block = |nodes: &[usize],
                          mass: &dyn Fn(usize, usize) -> Matrix6<f64>,
                          stiff: &dyn Fn(usize, usize) -> Matrix6<f64>| {
@@ -276,12 +269,7 @@ pub fn beam_model(beam: &SpatialBeam, p: &Params) -> Result<BeamModel, FloatingE
                 if i == 0 {
                     continue;
                 }
-                let (mi, mg) = (to_dofs(i, &m, j), m * gravity);
-                let pi = if i == n_el {
-                    p_tip
-                } else {
-                    Matrix6::identity()
-                };
+                let (mi, mg, pi) = (to_dofs(i, &m, j), m * gravity, axes(i));
                 let (rmb, gmb) = (pi.transpose() * m * fields[b], pi.transpose() * mg);
                 for r in 0..6 {
                     let gi = 6 * (i - 1) + r;
@@ -317,7 +305,7 @@ pub fn beam_model(beam: &SpatialBeam, p: &Params) -> Result<BeamModel, FloatingE
             block(&k, a, b)
         });
     }
-    let q6 = super::mesh::rotation6(&mesh.tip_frame);
+    let q6 = rotation6(&mesh.tip_frame);
     let tip_mass = q6 * mesh.tip_mass_local() * q6.transpose();
     add_block(&[n_el], &|_, _| tip_mass, &|_, _| Matrix6::zeros());
     let rows = output_rows(&mesh, &tip_axes);
@@ -397,14 +385,9 @@ fn output_rows(mesh: &Mesh, tip_axes: &Matrix3<f64>) -> OutputRows {
     // element 1's section forces at the root from node 1's DOFs (node 0 is held)
     let el = &mesh.elements[0];
     let r = el.frame;
-    let mut local = Matrix6::zeros();
-    local.fixed_view_mut::<3, 3>(0, 0).copy_from(&r.transpose());
-    local.fixed_view_mut::<3, 3>(3, 3).copy_from(&r.transpose());
+    let mut local = rotation6(&r.transpose());
     if n == 1 {
-        let mut p = Matrix6::zeros();
-        p.fixed_view_mut::<3, 3>(0, 0).copy_from(tip_axes);
-        p.fixed_view_mut::<3, 3>(3, 3).copy_from(tip_axes);
-        local *= p;
+        local *= rotation6(tip_axes);
     }
     let forces = el.element.section_forces(0.0).fixed_view::<6, 6>(0, 6) * local;
     let root = |k: usize| NodeRow {

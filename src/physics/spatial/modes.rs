@@ -127,6 +127,20 @@ pub(super) fn group_masses(mesh: &Mesh) -> [DMatrix<f64>; 4] {
     std::array::from_fn(|g| mesh.assemble(|e| split12(&e.element.mass(), g), &split6(g)))
 }
 
+/// The hub's coupling with the beam of `mesh` whose mass over every DOF is `m_all`: the unit
+/// rigid rotation r, `M_JB = (M r)_free` and `M_JJ = J_H + r^T M r` (J_H = `hub_inertia`).
+pub(super) fn hub_coupling(
+    mesh: &Mesh,
+    m_all: &DMatrix<f64>,
+    hub_inertia: f64,
+) -> (DVector<f64>, DVector<f64>, f64) {
+    let r = DVector::from_vec(mesh.hub_rotation());
+    let mr = m_all * &r;
+    let m_jb = mr.rows(6, mesh.dofs() - 6).into_owned();
+    let m_jj = hub_inertia + r.dot(&mr);
+    (r, m_jb, m_jj)
+}
+
 /// Whether the modes of `mesh` with `hub` can be computed: a hub for the hub-free modes, at
 /// most [`MAX_ELEMENTS`] elements.
 pub(super) fn check_mesh(mesh: &Mesh, hub: Hub) -> Result<(), SpatialModesError> {
@@ -167,10 +181,7 @@ pub fn modes_with_stiffness(
     let m_all = mesh.mass();
     let k = k_all.view((6, 6), (nf, nf)).into_owned();
     let mut m = m_all.view((6, 6), (nf, nf)).into_owned();
-    let r = DVector::from_vec(mesh.hub_rotation());
-    let mr = &m_all * &r;
-    let m_jb = mr.rows(6, nf).into_owned();
-    let m_jj = hub_inertia + r.dot(&mr);
+    let (r, m_jb, m_jj) = hub_coupling(mesh, &m_all, hub_inertia);
     if hub == Hub::Free {
         m -= &m_jb * m_jb.transpose() / m_jj;
     }

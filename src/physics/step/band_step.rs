@@ -12,12 +12,12 @@ use super::newmark::{Newmark, StepSums};
 use crate::physics::beam::BeamModel;
 use crate::physics::linalg::{BandCholesky, FactorError, SymBand, dot, positive_schur};
 
-/// The factored Newmark matrices of one step size for a banded beam block.
+/// The factored Newmark matrices of one step size for a banded beam block (K_BB and M_JB are
+/// the model's own).
 #[derive(Clone, Debug)]
 pub(crate) struct BandStepMatrix {
-    k: SymBand,
+    /// C_BB = b1 M_BB + b2 K_BB.
     c: SymBand,
-    m_jb: Vec<f64>,
     /// S_BB for the step size, kept to refactor in place.
     s_bb: SymBand,
     chol: BandCholesky,
@@ -33,9 +33,7 @@ impl BandStepMatrix {
         let s_bb = nm.effective(&model.m_bb, &model.k_bb, model.b1, model.b2, dt);
         let chol = s_bb.cholesky()?;
         let mut mat = Self {
-            k: model.k_bb.clone(),
             c: model.c_bb(),
-            m_jb: model.m_jb.clone(),
             s_bb,
             chol,
             y: model.m_jb.clone(),
@@ -60,9 +58,9 @@ impl BandStepMatrix {
     }
 
     fn set_hub(&mut self, nm: &Newmark, model: &BeamModel, dt: f64) -> Result<(), FactorError> {
-        self.y.copy_from_slice(&self.m_jb);
+        self.y.copy_from_slice(&model.m_jb);
         self.chol.solve_in_place(&mut self.y);
-        let schur = model.m_jj + nm.gamma * dt * model.fv - dot(&self.m_jb, &self.y);
+        let schur = model.m_jj + nm.gamma * dt * model.fv - dot(&model.m_jb, &self.y);
         positive_schur(schur)?;
         self.schur = schur;
         Ok(())
@@ -70,7 +68,8 @@ impl BandStepMatrix {
 }
 
 impl Newmark {
-    /// One Newmark step of the banded beam block: `q`, `v`, `a` the state at the start on
+    /// One Newmark step of the banded beam block of `model` with its factored matrices
+    /// `mat`: `q`, `v`, `a` the state at the start on
     /// entry and at the end on exit, `v_old` the rates at the start on exit, `t` scratch of
     /// the same length. `hub`: None stuck, `Some(r_theta)` slipping (the hub row's right-hand
     /// side); returns the new hub acceleration (0 stuck) and the step's sums.
@@ -78,6 +77,7 @@ impl Newmark {
     pub(crate) fn band_step(
         &self,
         dt: f64,
+        model: &BeamModel,
         mat: &BandStepMatrix,
         hub: Option<f64>,
         q: &mut [f64],
@@ -89,7 +89,7 @@ impl Newmark {
         v_old.copy_from_slice(v);
         self.predict(dt, q, v, a);
         // r = -K q~ - C v~, into a
-        mat.k.mul_vec(q, a);
+        model.k_bb.mul_vec(q, a);
         mat.c.mul_vec(v, t);
         for (ai, ti) in a.iter_mut().zip(t.iter()) {
             *ai = -(*ai + ti);
@@ -97,7 +97,7 @@ impl Newmark {
         mat.chol.solve_in_place(a);
         let x_theta = match hub {
             Some(r_theta) => {
-                let x = (r_theta - dot(&mat.m_jb, a)) / mat.schur;
+                let x = (r_theta - dot(&model.m_jb, a)) / mat.schur;
                 for (ai, yi) in a.iter_mut().zip(&mat.y) {
                     *ai -= yi * x;
                 }
@@ -111,7 +111,7 @@ impl Newmark {
         }
         let sums = StepSums {
             damping_power: mat.c.quad(t),
-            m_jb_a: dot(&mat.m_jb, a),
+            m_jb_a: dot(&model.m_jb, a),
         };
         (x_theta, sums)
     }
